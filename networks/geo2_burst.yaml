@@ -24,13 +24,18 @@ modules:
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
   twist_gate: { kind: constant, params: { value: 0 } }
-  leg1: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: 0 deg, bl_rate: 0.02 Hz } }
-  leg2: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: 0 deg, bl_rate: 0.02 Hz } }
-  leg3: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: 0 deg, bl_rate: 0.02 Hz } }
-  leg4: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: 0 deg, bl_rate: 0.02 Hz } }
+  leg1: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
+  leg2: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
+  leg3: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
+  leg4: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
   burst_length: { kind: geo2_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: geo2_probe, params: { window: 10 s } }
   twist_amplitude: { kind: geo2_probe, params: { window: 10 s } }
+  # Flexion burst end relative to touchdown, per leg (s; > 0: the burst ends after it).
+  burst_end1: { kind: event_lag, params: { threshold: 0.01, from: 60 s } }
+  burst_end2: { kind: event_lag, params: { threshold: 0.01, from: 60 s } }
+  burst_end3: { kind: event_lag, params: { threshold: 0.01, from: 60 s } }
+  burst_end4: { kind: event_lag, params: { threshold: 0.01, from: 60 s } }
 connections:
   - tw_neg.theta -> tw_pos.peer
   - tw_pos.theta -> tw_neg.peer
@@ -91,3 +96,11 @@ connections:
   - leg4.phase.phase -> hip_knee_phase.u
   - tw_amp.y -> twist_amplitude.u
   - tw_amp.y -> twist_amplitude.u
+  - robot.contact1 -> burst_end1.reference
+  - leg1.kf.y -> burst_end1.event
+  - robot.contact2 -> burst_end2.reference
+  - leg2.kf.y -> burst_end2.event
+  - robot.contact3 -> burst_end3.reference
+  - leg3.kf.y -> burst_end3.event
+  - robot.contact4 -> burst_end4.reference
+  - leg4.kf.y -> burst_end4.event

@@ -31,10 +31,10 @@ modules:
   payload: { kind: step, params: { at: 25 s, before: 0, after: 0.36 } }
   payload_off: { kind: step, params: { at: 40 s, before: 0, after: -0.36 } }
   payload_sum: { kind: sum }
-  leg1: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz, paw_th: 1000 } }
-  leg2: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz, paw_th: 1000 } }
-  leg3: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz, paw_th: 1000 } }
-  leg4: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz, paw_th: 1000 } }
+  leg1: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0, paw_th: 1000 } }
+  leg2: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0, paw_th: 1000 } }
+  leg3: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0, paw_th: 1000 } }
+  leg4: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0, paw_th: 1000 } }
 connections:
   - tw_neg.theta -> tw_pos.peer
   - tw_pos.theta -> tw_neg.peer

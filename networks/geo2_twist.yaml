@@ -22,10 +22,10 @@ modules:
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
   twist_gate: { kind: constant, params: { value: 0 } }
-  leg1: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz } }
-  leg2: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz } }
-  leg3: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz } }
-  leg4: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_rate: 0 Hz } }
+  leg1: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0 } }
+  leg2: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0 } }
+  leg3: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0 } }
+  leg4: { template: geo2_leg, params: { hip_amp: 0 deg, knee_amp: 0 deg, bl_step: 0 } }
   burst_length: { kind: geo2_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: geo2_probe, params: { window: 10 s } }
   twist_amplitude: { kind: geo2_probe, params: { window: 10 s } }

@@ -21,10 +21,10 @@ modules:
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
   twist_gate: { kind: constant, params: { value: 0 } }
-  leg1: { template: geo2_leg, params: { bl0: 0.1, ph_rate: 0.2 rad/s } }
-  leg2: { template: geo2_leg, params: { bl0: 0.1, ph_rate: 0.2 rad/s } }
-  leg3: { template: geo2_leg, params: { bl0: 0.1, ph_rate: 0.2 rad/s } }
-  leg4: { template: geo2_leg, params: { bl0: 0.1, ph_rate: 0.2 rad/s } }
+  leg1: { template: geo2_leg, params: { bl0: 0.1, ph_step: 2 deg } }
+  leg2: { template: geo2_leg, params: { bl0: 0.1, ph_step: 2 deg } }
+  leg3: { template: geo2_leg, params: { bl0: 0.1, ph_step: 2 deg } }
+  leg4: { template: geo2_leg, params: { bl0: 0.1, ph_step: 2 deg } }
   burst_length: { kind: geo2_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: geo2_probe, params: { window: 10 s } }
   twist_amplitude: { kind: geo2_probe, params: { window: 10 s } }

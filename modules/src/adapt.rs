@@ -388,6 +388,80 @@ impl Deriv {
     }
 }
 
+/// The forward model's delay: the efference copy as it was `model_delay` ago, standing for the
+/// time a motor command takes to become a movement (seed 002 §2.4.1 gives the twist forward
+/// model "a slight time delay" for the same reason). The ring is allocated when the module is
+/// built; a tick only reads and writes it.
+struct DelayLine {
+    ring: Vec<f64>,
+    at: usize,
+}
+
+impl DelayLine {
+    fn new(b: &Build) -> Result<Self, String> {
+        let d = b.number("model_delay")?;
+        if !(d >= 0.0 && d <= 10.0) {
+            return Err(format!(
+                "{}: `model_delay` must be between 0 and 10 s, not {d} s",
+                b.path
+            ));
+        }
+        let n = (d / b.dt).round() as usize;
+        Ok(DelayLine {
+            ring: vec![f64::NAN; n],
+            at: 0,
+        })
+    }
+    /// Push `x`, return the value of `model_delay` ago (NaN until the line has filled).
+    fn step(&mut self, x: f64) -> f64 {
+        if self.ring.is_empty() {
+            return x;
+        }
+        let old = std::mem::replace(&mut self.ring[self.at], x);
+        self.at = (self.at + 1) % self.ring.len();
+        old
+    }
+}
+
+fn model_delay_param() -> ParamDecl {
+    ParamDecl::number(
+        "model_delay",
+        Dim::TIME,
+        0.0,
+        "forward-model delay: the burst edge predicts a foot event this much later",
+    )
+}
+
+/// The mean of the comparison e over one window in which the forward model M is active (one
+/// burst edge). Seed 002 writes the rules as increments, ΔBL = −β·e (eq 14), ΔPh = −β·e
+/// (eq 19): one correction per burst, not a rate. Averaging e over the edge makes a burst
+/// whose edge is half before, half after touchdown the fixed point, and keeps the step per
+/// burst independent of how many ticks the edge lasts (a short burst has a short edge).
+struct EdgeMean {
+    sum: f64,
+    n: u32,
+}
+
+impl EdgeMean {
+    fn new() -> Self {
+        EdgeMean { sum: 0.0, n: 0 }
+    }
+    /// Feed one tick; returns the edge's mean e on the first tick after the edge closed.
+    fn step(&mut self, m: f64, e: f64) -> Option<f64> {
+        if m > 0.0 {
+            self.sum += e;
+            self.n += 1;
+            None
+        } else if self.n > 0 {
+            let mean = self.sum / f64::from(self.n);
+            *self = EdgeMean::new();
+            Some(mean)
+        } else {
+            None
+        }
+    }
+}
+
 /// Burst-length adaptive module.
 pub fn burst_length_am() -> KindDecl {
     struct M {
@@ -399,9 +473,12 @@ pub fn burst_length_am() -> KindDecl {
         th: f64,
         td: f64,
         beta: f64,
+        floor: f64,
         dt: f64,
+        delay: DelayLine,
         dx: Deriv,
         ds: Deriv,
+        edge: EdgeMean,
         bl: f64,
         m: f64,
         e: f64,
@@ -414,20 +491,30 @@ pub fn burst_length_am() -> KindDecl {
         }
         fn update(&mut self, s: &mut Signals) {
             let sf = s.get(self.sf);
-            let xdot = self.dx.step(s.get(self.x), self.dt);
+            let x = self.delay.step(s.get(self.x));
+            let xdot = self.dx.step(x, self.dt);
             let sdot = self.ds.step(sf, self.dt);
             self.m = f_h(-xdot);
             self.e = f_b(sf + self.td * sdot - self.th) * self.m;
-            let bl = self.bl - self.beta * self.e * self.dt;
-            if bl.is_finite() {
-                self.bl = bl.clamp(0.0, 1.0);
+            if let Some(e) = self.edge.step(self.m, self.e) {
+                let bl = self.bl - self.beta * e;
+                if bl.is_finite() {
+                    self.bl = bl.clamp(self.floor, 1.0);
+                }
             }
         }
     }
     fn build(b: &Build) -> Result<Box<dyn Module>, String> {
         let bl = b.number("initial")?;
-        if !(0.0..=1.0).contains(&bl) {
-            return Err(format!("{}: `initial` (ε) must be in [0, 1]", b.path));
+        let floor = b.number("minimum")?;
+        if !(0.0..=1.0).contains(&floor) {
+            return Err(format!("{}: `minimum` must be in [0, 1]", b.path));
+        }
+        if !(floor..=1.0).contains(&bl) {
+            return Err(format!(
+                "{}: `initial` (ε) must be in [minimum, 1] = [{floor}, 1]",
+                b.path
+            ));
         }
         Ok(Box::new(M {
             x: b.input("x")?,
@@ -437,10 +524,13 @@ pub fn burst_length_am() -> KindDecl {
             e_out: b.output("error")?,
             th: b.number("threshold")?,
             td: b.number("rate_weight")?,
-            beta: b.number("rate")?,
+            beta: b.number("step")?,
+            floor,
             dt: b.dt,
+            delay: DelayLine::new(b)?,
             dx: Deriv::new(),
             ds: Deriv::new(),
+            edge: EdgeMean::new(),
             bl,
             m: 0.0,
             e: 0.0,
@@ -450,10 +540,13 @@ pub fn burst_length_am() -> KindDecl {
         "burst_length_am",
         "adapt",
         "Burst-length adaptive module (seed 002 §2.4.2 eqs 12–15). Forward model: \
-         M = f_h(−ẋ_KF), active while the knee-flexor burst is terminating. Comparison: \
+         M = f_h(−ẋ_KF), active while the knee-flexor burst is terminating (as it was \
+         `model_delay` ago). Comparison: \
          e = f_b(S_f + T_d·Ṡ_f − τ_bl)·M: no foot contact at burst end (e = −1) lengthens the \
-         burst, contact or rising force (e = +1) shortens it. Rule ΔBL = −β·e applied as a rate: \
-         BL += −β·e·dt (β in 1/s), BL(0) = ε, BL ∈ [0,1]. Derivatives are backward differences \
+         burst, contact or rising force (e = +1) shortens it. Rule ΔBL = −β·ē once per burst, ē the \
+         mean of e over the burst's falling edge (so the edge straddling touchdown is the fixed \
+         point), BL(0) = ε, BL ∈ [minimum, 1]: at BL = 0 the burst and with it the forward model \
+         would fall silent for good, so the AM could never lengthen it again. Derivatives are backward differences \
          (0 on the first step). Seed 002 adds S_f and Ṡ_f directly; T_d = `rate_weight` gives \
          the sum consistent units. Output BL binds to the flexor ARR's `burst_length`.",
         build,
@@ -475,12 +568,19 @@ pub fn burst_length_am() -> KindDecl {
         "T_d, weight of Ṡ_f",
     ))
     .param(ParamDecl::number(
-        "rate",
-        Dim::FREQUENCY,
-        0.1,
-        "β, change of BL per second",
+        "step",
+        Dim::NONE,
+        0.02,
+        "β, change of BL per burst (fraction of the period)",
     ))
     .param(ParamDecl::number("initial", Dim::NONE, 0.01, "ε = BL(0)"))
+    .param(ParamDecl::number(
+        "minimum",
+        Dim::NONE,
+        0.01,
+        "shortest burst the AM may set",
+    ))
+    .param(model_delay_param())
     .stateful()
 }
 
@@ -495,7 +595,9 @@ pub fn phase_am() -> KindDecl {
         th: f64,
         beta: f64,
         dt: f64,
+        delay: DelayLine,
         dx: Deriv,
+        edge: EdgeMean,
         ph: f64,
         m: f64,
         e: f64,
@@ -507,12 +609,15 @@ pub fn phase_am() -> KindDecl {
             s.set(self.e_out, self.e);
         }
         fn update(&mut self, s: &mut Signals) {
-            let xdot = self.dx.step(s.get(self.x), self.dt);
+            let x = self.delay.step(s.get(self.x));
+            let xdot = self.dx.step(x, self.dt);
             self.m = f_h(xdot);
             self.e = f_b(s.get(self.sf) - self.th) * self.m;
-            let ph = self.ph - self.beta * self.e * self.m * self.dt;
-            if ph.is_finite() {
-                self.ph = ph.rem_euclid(TAU);
+            if let Some(e) = self.edge.step(self.m, self.e) {
+                let ph = self.ph - self.beta * e;
+                if ph.is_finite() {
+                    self.ph = ph.rem_euclid(TAU);
+                }
             }
         }
     }
@@ -528,9 +633,11 @@ pub fn phase_am() -> KindDecl {
             m_out: b.output("expect")?,
             e_out: b.output("error")?,
             th: b.number("threshold")?,
-            beta: b.number("rate")?,
+            beta: b.number("step")?,
             dt: b.dt,
+            delay: DelayLine::new(b)?,
             dx: Deriv::new(),
+            edge: EdgeMean::new(),
             ph: ph.rem_euclid(TAU),
             m: 0.0,
             e: 0.0,
@@ -540,8 +647,8 @@ pub fn phase_am() -> KindDecl {
         "phase_am",
         "adapt",
         "Hip–knee phase adaptive module (seed 002 §2.4.3 eqs 16–19). Forward model: \
-         M = f_h(ẋ_KF), active while the knee-flexor burst rises; comparison \
-         e = f_b(S_f − τ_ph)·M; rule ΔPh = −β·e·M applied as a rate: Ph += −β·e·M·dt. Ph(0) = \
+         M = f_h(ẋ_KF), active while the knee-flexor burst rises (as it did `model_delay` ago); comparison \
+         e = f_b(S_f − τ_ph)·M; rule ΔPh = −β·ē once per burst, ē the mean of e over the rising edge. Ph(0) = \
          Ph0 = 0.5 of a period in the paper, i.e. π here (phases are angles), kept in [0, 2π). \
          Output Ph binds to the knee ARR's `phase_shift` (with its `delta` 0).",
         build,
@@ -557,12 +664,13 @@ pub fn phase_am() -> KindDecl {
     .output("error", None, "e_kf ∈ {−1, 0, 1}")
     .param(ParamDecl::number("threshold", Dim::NONE, 0.5, "τ_ph"))
     .param(ParamDecl::number(
-        "rate",
-        Dim::ANGULAR_VELOCITY,
-        0.1,
-        "β, rad/s",
+        "step",
+        Dim::ANGLE,
+        0.02,
+        "β, change of Ph per burst",
     ))
     .param(ParamDecl::number("initial", Dim::ANGLE, PI, "Ph0"))
+    .param(model_delay_param())
     .stateful()
 }
 
@@ -654,39 +762,45 @@ mod tests {
             &[
                 ("threshold", Number(1.0)),
                 ("rate_weight", Number(0.1)),
-                ("rate", Number(0.5)),
+                ("step", Number(0.5)),
                 ("initial", Number(0.01)),
             ],
             0.1,
         )
         .unwrap();
-        step(&mut h, 1.0, 0.0); // first sample: ẋ = 0 → M = 0, BL stays 0.01
-        step(&mut h, 0.5, 0.0); // ẋ = −5 → M = 1; f_b(0 + 0 − 1) = −1 → BL = 0.01 + 0.5·0.1 = 0.06
-        step(&mut h, 0.2, 2.0); // Ṡ = 20: f_b(2 + 0.1·20 − 1) = +1 → BL = 0.06 − 0.05 = 0.01
-        close(h.get("burst_length"), 0.06); // output of the third tick: state after update 2
-        step(&mut h, 0.2, 2.0); // ẋ = 0 → M = 0
-        close(h.get("burst_length"), 0.01);
-        close(h.get("error"), 1.0); // e from update 3
+        step(&mut h, 1.0, 0.0); // first sample: ẋ = 0 → M = 0
+        step(&mut h, 0.8, 0.0); // falling edge, foot off: e = f_b(0 − 1) = −1
+        step(&mut h, 0.5, 0.0); // e = −1
+        step(&mut h, 0.2, 2.0); // touchdown, Ṡ = 20: e = f_b(2 + 0.1·20 − 1) = +1
+        close(h.get("burst_length"), 0.01); // no change inside the edge
+        close(h.get("expect"), 1.0);
+        step(&mut h, 0.2, 2.0); // ẋ = 0: the edge closed, ē = −1/3 → BL = 0.01 + 0.5/3
+        close(h.get("error"), 1.0); // e of the last edge tick
         step(&mut h, 0.2, 2.0);
+        close(h.get("burst_length"), 0.01 + 0.5 / 3.0);
+        close(h.get("expect"), 0.0);
         close(h.get("error"), 0.0);
-        close(h.get("burst_length"), 0.01);
+        step(&mut h, 0.2, 2.0); // one correction per edge
+        close(h.get("burst_length"), 0.01 + 0.5 / 3.0);
     }
 
     #[test]
     fn phase_am_by_hand() {
         let mut h = Harness::new(
             &phase_am(),
-            &[("threshold", Number(1.0)), ("rate", Number(1.0))],
+            &[("threshold", Number(1.0)), ("step", Number(0.3))],
             0.1,
         )
         .unwrap();
         step(&mut h, 0.0, 0.0); // first sample
-        step(&mut h, 0.5, 2.0); // rising, loaded: e = f_b(1) = 1 → Ph = π − 1·1·0.1
-        step(&mut h, 0.8, 0.0); // rising, unloaded: e = −1 → Ph = π − 0.1 + 0.1 = π
-        close(h.get("phase"), PI - 0.1);
-        step(&mut h, 0.3, 2.0); // falling: M = 0, Ph unchanged
-        close(h.get("phase"), PI);
+        step(&mut h, 0.5, 2.0); // rising, loaded: e = f_b(1) = 1
+        step(&mut h, 0.8, 2.0); // rising, loaded: e = 1
+        step(&mut h, 0.9, 0.0); // rising, unloaded: e = −1
+        close(h.get("phase"), PI); // no change inside the edge
+        step(&mut h, 0.3, 2.0); // falling: the edge closed, ē = 1/3 → Ph = π − 0.1
         step(&mut h, 0.3, 2.0);
-        close(h.get("phase"), PI);
+        close(h.get("phase"), PI - 0.1);
+        step(&mut h, 0.3, 2.0);
+        close(h.get("phase"), PI - 0.1);
     }
 }

@@ -15,6 +15,7 @@ pub mod pattern;
 pub mod phase;
 pub mod reflex;
 pub mod rng;
+pub mod timing;
 
 /// Register every kind of this crate.
 pub fn register(r: &mut Registry) {
@@ -27,4 +28,5 @@ pub fn register(r: &mut Registry) {
     cpg::register(r);
     adapt::register(r);
     learn::register(r);
+    timing::register(r);
 }

@@ -20,8 +20,8 @@ modules:
   f4:     { kind: sine, params: { frequency: 1 Hz, amplitude: 0.7, offset: 0.9, phase: 180 deg } }
   walking: { kind: constant, params: { value: 0 } }
   twist:   { kind: twist_am, params: { model_time: 100 ms, threshold: 0.5, gain: 2 deg/s } }
-  burst:   { kind: burst_length_am, params: { threshold: 1.2, rate: 0.05 Hz, initial: 0.01 } }
-  phase:   { kind: phase_am, params: { threshold: 1.0, rate: 5 deg/s, initial: 180 deg } }
+  burst:   { kind: burst_length_am, params: { threshold: 1.2, step: 0.02, initial: 0.01 } }
+  phase:   { kind: phase_am, params: { threshold: 1.0, step: 2 deg, initial: 180 deg } }
   paw:     { kind: paw_extension, params: { threshold: 1.6 } }
   posture: { kind: posture_control, params: { rates: [0.5 deg/s, 0.5 deg/s, 0.5 deg/s] } }
 connections:

@@ -27,12 +27,13 @@ templates:
       softness: 0.15            # trapezoid ramps, fraction of the period
       paw_th: 1.0               # paw-extension threshold τ_i (N)
       bl0: 0.01                 # BL(0) = ε
-      bl_rate: 0.05 Hz          # β of the burst-length AM
+      bl_step: 0.02             # β of the burst-length AM: ΔBL per burst
       bl_th: 1.5                # τ_bl (N)
       bl_td: 0.02 s             # weight of Ṡ_f
       ph0: 180 deg              # Ph(0) = 0.5 of a period
-      ph_rate: 0 deg/s          # β of the hip–knee phase AM (0 = off)
+      ph_step: 0 deg            # β of the hip–knee phase AM: ΔPh per burst (0 = off)
       ph_th: 1.5                # τ_ph (N)
+      fm_delay: 60 ms           # forward-model delay of the burst and phase AMs (docs/geo2.md)
     modules:
       hf: { kind: arr, params: { frequency: $f, alpha: [$alpha], amplitude: $hip_amp, burst_length: 0.5, softness: $softness } }
       he: { kind: arr, params: { frequency: $f, alpha: [$alpha], delta: [180 deg], amplitude: $hip_amp, burst_length: 0.5, softness: $softness, initial_phase: 180 deg } }
@@ -45,8 +46,8 @@ templates:
       sway: { kind: gain, params: { k: -1 } }
       syn: { kind: leg_synergy, params: { hip_per_flex: 0.5, hip_per_rotate: 1 } }
       paw: { kind: paw_extension, params: { threshold: $paw_th } }
-      burst: { kind: burst_length_am, params: { threshold: $bl_th, rate_weight: $bl_td, rate: $bl_rate, initial: $bl0 } }
-      phase: { kind: phase_am, params: { threshold: $ph_th, rate: $ph_rate, initial: $ph0 } }
+      burst: { kind: burst_length_am, params: { threshold: $bl_th, rate_weight: $bl_td, step: $bl_step, initial: $bl0, model_delay: $fm_delay } }
+      phase: { kind: phase_am, params: { threshold: $ph_th, step: $ph_step, initial: $ph0, model_delay: $fm_delay } }
     connections:
       - hf.theta -> he.peer
       - hf.theta -> kf.peer

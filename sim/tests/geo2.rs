@@ -44,25 +44,45 @@ fn postural_reflex_equalises_the_foot_forces() {
 }
 
 #[test]
-fn burst_length_grows_from_epsilon() {
-    // BL(0) = ε = 0.01 (networks/lib/geo2_leg.yaml). What is demonstrated is growth away from
-    // ε on every leg, measured over the last 10 s of a minute; fig 8's settling is not (see
-    // docs/geo2.md), so no test claims it.
+fn burst_length_converges_so_that_flexion_ends_just_after_touchdown() {
+    // BL(0) = ε = 0.01 (networks/lib/geo2_leg.yaml). Figure 8: BL grows, then settles with
+    // the burst ending just after the foot lands. Touchdown is the plant's contact output
+    // (thresholded contact force), the burst end is the knee flexor's uCPG output falling to 0.
     let mut r = net("geo2_burst.yaml", &[]);
-    r.run(60.0);
+    let bl = |r: &Run, i: usize, what: &str| r.report(&format!("burst_length.u{i}_{what}"));
+    r.run(20.0);
+    let early: Vec<f64> = (0..4).map(|i| bl(&r, i, "mean")).collect();
+    r.run(70.0);
+    let settled: Vec<f64> = (0..4).map(|i| bl(&r, i, "mean")).collect();
+    r.run(30.0);
     for i in 0..4 {
-        let (lo, hi) = (
-            r.report(&format!("burst_length.u{i}_min")),
-            r.report(&format!("burst_length.u{i}_max")),
+        let (lo, hi, late) = (bl(&r, i, "min"), bl(&r, i, "max"), bl(&r, i, "mean"));
+        let lag = r.report(&format!("burst_end{}.mean", i + 1));
+        println!(
+            "leg {}: BL {:.3} at 10-20 s, {:.3} at 80-90 s, {late:.3} in [{lo:.3}, {hi:.3}] at \
+             110-120 s; burst end {:.0} ms after touchdown",
+            i + 1,
+            early[i],
+            settled[i],
+            lag * 1e3
         );
-        println!("leg {} burst length in [{lo}, {hi}]", i + 1);
+        assert!(early[i] > 0.1, "leg {} did not grow from ε", i + 1);
+        assert!(late > 0.2 && late < 0.8, "leg {}: BL {late}", i + 1);
+        assert!(hi - lo < 0.1, "leg {} still moves: [{lo}, {hi}]", i + 1);
         assert!(
-            lo > 0.01 * 1.1,
-            "leg {} did not grow from ε: [{lo}, {hi}]",
+            (late - settled[i]).abs() < 0.05,
+            "leg {} drifts: {} -> {late}",
+            i + 1,
+            settled[i]
+        );
+        assert!(
+            r.report(&format!("burst_end{}.count", i + 1)) > 50.0,
+            "leg {}: too few bursts timed",
             i + 1
         );
-        assert!(hi < 0.5, "leg {} ran away: [{lo}, {hi}]", i + 1);
+        assert!(lag > 0.0 && lag < 0.06, "leg {}: lag {lag} s", i + 1);
     }
+    assert_eq!(r.report("robot.falls"), 0.0);
 }
 
 #[test]

@@ -1,0 +1,190 @@
+//! Timing measurements between signals: when one event happens relative to another.
+
+use spinet_engine::kind::{KindDecl, Module, ParamDecl, Registry, Signals, Slot};
+use spinet_engine::units::Dim;
+
+pub fn register(r: &mut Registry) {
+    r.add(event_lag());
+}
+
+/// An edge of a signal through a threshold.
+#[derive(Clone, Copy)]
+struct Edge {
+    rising: bool,
+    threshold: f64,
+    was_above: Option<bool>,
+}
+
+impl Edge {
+    fn new(choice: &str, threshold: f64) -> Self {
+        Edge {
+            rising: choice == "rising",
+            threshold,
+            was_above: None,
+        }
+    }
+    /// True on the tick the signal crosses the threshold in the chosen direction.
+    fn fired(&mut self, v: f64) -> bool {
+        let above = v > self.threshold;
+        let fired = match self.was_above {
+            Some(was) => was != above && above == self.rising,
+            None => false,
+        };
+        self.was_above = Some(above);
+        fired
+    }
+}
+
+/// Signed time from an event to the nearest reference edge (e.g. flexion burst end relative to
+/// touchdown, seed 002 figure 8).
+pub fn event_lag() -> KindDecl {
+    const EDGES: &[&str] = &["rising", "falling"];
+    struct M {
+        reference: Slot,
+        event: Slot,
+        r_edge: Edge,
+        e_edge: Edge,
+        from: f64,
+        /// Time of the last reference edge.
+        last_ref: Option<f64>,
+        /// An event waiting for the next reference edge: (its time, lag to the previous one).
+        pending: Option<(f64, Option<f64>)>,
+        n: u64,
+        sum: f64,
+        min: f64,
+        max: f64,
+        last: f64,
+    }
+    impl M {
+        fn record(&mut self, lag: f64, t: f64) {
+            if t + 1e-12 < self.from {
+                return;
+            }
+            self.n += 1;
+            self.sum += lag;
+            self.min = self.min.min(lag);
+            self.max = self.max.max(lag);
+            self.last = lag;
+        }
+    }
+    impl Module for M {
+        fn output(&mut self, _s: &mut Signals) {}
+        fn update(&mut self, s: &mut Signals) {
+            let t = s.time;
+            let r = self.r_edge.fired(s.get(self.reference));
+            let e = self.e_edge.fired(s.get(self.event));
+            if r {
+                // An event waiting since the previous reference: the nearer edge decides.
+                if let Some((te, before)) = self.pending.take() {
+                    let after = te - t;
+                    let lag = match before {
+                        Some(b) if b <= -after => b,
+                        _ => after,
+                    };
+                    self.record(lag, te);
+                }
+                self.last_ref = Some(t);
+            }
+            if e {
+                if let Some((te, Some(b))) = self.pending.take() {
+                    // Two events without a reference edge between them: the first was after it.
+                    self.record(b, te);
+                }
+                self.pending = Some((t, self.last_ref.map(|r| t - r)));
+            }
+        }
+        fn report(&self, out: &mut dyn FnMut(&str, f64)) {
+            out("count", self.n as f64);
+            if self.n == 0 {
+                return;
+            }
+            out("final", self.last);
+            out("mean", self.sum / self.n as f64);
+            out("min", self.min);
+            out("max", self.max);
+        }
+    }
+    KindDecl::new(
+        "event_lag",
+        "math",
+        "Measures, for each edge of `event`, the signed time to the nearest edge of `reference` \
+         (positive: the event came after it), and reports their count, final, mean, min and max \
+         (s). Edges are crossings of `threshold` in the chosen direction; events before `from` \
+         are not counted. An event is decided when the next reference edge arrives (or the next \
+         event), so the last one of a run may be left out.",
+        |b| {
+            let th = b.number("threshold")?;
+            Ok(Box::new(M {
+                reference: b.input("reference")?,
+                event: b.input("event")?,
+                r_edge: Edge::new(b.choice("reference_edge")?, th),
+                e_edge: Edge::new(b.choice("event_edge")?, th),
+                from: b.number("from")?,
+                last_ref: None,
+                pending: None,
+                n: 0,
+                sum: 0.0,
+                min: f64::INFINITY,
+                max: f64::NEG_INFINITY,
+                last: f64::NAN,
+            }))
+        },
+    )
+    .input(
+        "reference",
+        None,
+        "the signal whose edges are the reference",
+    )
+    .input("event", None, "the signal whose edges are timed")
+    .param(ParamDecl::number(
+        "threshold",
+        Dim::NONE,
+        0.5,
+        "an edge is a crossing of this value",
+    ))
+    .param(ParamDecl::choice(
+        "reference_edge",
+        EDGES,
+        "rising",
+        "which crossings of `reference` count",
+    ))
+    .param(ParamDecl::choice(
+        "event_edge",
+        EDGES,
+        "falling",
+        "which crossings of `event` count",
+    ))
+    .param(ParamDecl::number(
+        "from",
+        Dim::TIME,
+        0.0,
+        "ignore events before this time",
+    ))
+    .stateful()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use spinet_engine::harness::Harness;
+    use spinet_engine::kind::ParamValue::Number;
+
+    /// Ticks of 0.1 s: reference rises at 0.2 s and 1.2 s, the event falls at 0.4 s (0.2 s
+    /// after the first) and at 1.1 s (0.1 s before the second).
+    #[test]
+    fn signed_lag_to_the_nearest_reference_edge() {
+        let mut h = Harness::new(&event_lag(), &[("threshold", Number(0.5))], 0.1).unwrap();
+        let reference = [0., 0., 1., 1., 0., 0., 0., 0., 0., 0., 0., 0., 1., 1., 0.];
+        let event = [1., 1., 1., 1., 0., 0., 0., 0., 1., 1., 1., 0., 0., 0., 0.];
+        for (r, e) in reference.iter().zip(event) {
+            h.set("reference", *r);
+            h.set("event", e);
+            h.tick();
+        }
+        let rep: std::collections::HashMap<String, f64> = h.report().into_iter().collect();
+        assert_eq!(rep["count"], 2.0);
+        assert!((rep["max"] - 0.2).abs() < 1e-9, "{rep:?}");
+        assert!((rep["min"] + 0.1).abs() < 1e-9, "{rep:?}");
+        assert!((rep["mean"] - 0.05).abs() < 1e-9, "{rep:?}");
+    }
+}
