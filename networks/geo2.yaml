@@ -21,7 +21,7 @@ modules:
   tw_neg: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg, initial_phase: 180 deg } }
   tw_neg_x: { kind: gain, params: { k: -1 } }
   spine: { kind: sum }
-  twist: { kind: twist_am, params: { model_time: 100 ms, threshold: 0.5, foot_a: 2, foot_b: 3, vest_a: 0.07, vest_b: 60, gain: 0.15 deg/s } }
+  twist: { kind: twist_am, params: { model_time: 100 ms, threshold: 0.5, foot_a: 2, foot_b: 3, vest_a: 0.015, vest_b: 250, gain: 0.15 deg/s } }
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
   twist_gate: { kind: constant, params: { value: 0 } }

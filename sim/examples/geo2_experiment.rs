@@ -14,7 +14,17 @@ fn main() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../networks")
         .join(&file);
-    let mut r = match Run::new(&path, &reg, &[]) {
+    // GEO2_SET=a=1,b=2: `--set`-style overrides.
+    let sets: Vec<(String, String)> = std::env::var("GEO2_SET")
+        .map(|s| {
+            s.split(',')
+                .filter_map(|kv| kv.split_once('='))
+                .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+                .collect()
+        })
+        .unwrap_or_default();
+    let sets: Vec<(&str, &str)> = sets.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    let mut r = match Run::new(&path, &reg, &sets) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("{file}: {e}");

@@ -42,7 +42,7 @@ fn num(name: &'static str, dim: Dim, v: f64, doc: &'static str) -> ParamDecl {
 /// 3.2 kgf·cm stall torque at 4.8 V and 0.19 s/60° no-load speed.
 pub mod servo {
     use super::{DEG, KGF_CM};
-    pub const STALL: f64 = 3.2 * KGF_CM;
+    pub const STALL: f64 = 6.0 * KGF_CM;
     pub const NO_LOAD: f64 = 60.0 * DEG / 0.19;
     /// Full torque at 6° of position error (the servo's proportional band).
     pub const STIFFNESS: f64 = STALL / (6.0 * DEG);

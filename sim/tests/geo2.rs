@@ -49,31 +49,40 @@ fn burst_length_converges_so_that_flexion_ends_just_after_touchdown() {
     // the burst ending just after the foot lands. Touchdown is the plant's contact output
     // (thresholded contact force), the burst end is the knee flexor's uCPG output falling to 0.
     let mut r = net("geo2_burst.yaml", &[]);
-    let bl = |r: &Run, i: usize, what: &str| r.report(&format!("burst_length.u{i}_{what}"));
+    let bl = |r: &Run, i: usize| r.signal(&format!("leg{}.burst.burst_length", i + 1));
     r.run(20.0);
-    let early: Vec<f64> = (0..4).map(|i| bl(&r, i, "mean")).collect();
-    r.run(70.0);
-    let settled: Vec<f64> = (0..4).map(|i| bl(&r, i, "mean")).collect();
-    r.run(30.0);
+    let early: Vec<f64> = (0..4).map(|i| bl(&r, i)).collect();
+    r.run(25.0);
+    // From 45 s to 120 s, once a second.
+    let mut band = [(f64::INFINITY, f64::NEG_INFINITY); 4];
+    for _ in 0..75 {
+        r.run(1.0);
+        for (i, b) in band.iter_mut().enumerate() {
+            let v = bl(&r, i);
+            *b = (b.0.min(v), b.1.max(v));
+        }
+    }
     for i in 0..4 {
-        let (lo, hi, late) = (bl(&r, i, "min"), bl(&r, i, "max"), bl(&r, i, "mean"));
+        let (lo, hi) = band[i];
+        let (lo10, hi10) = (
+            r.report(&format!("burst_length.u{i}_min")),
+            r.report(&format!("burst_length.u{i}_max")),
+        );
         let lag = r.report(&format!("burst_end{}.mean", i + 1));
         println!(
-            "leg {}: BL {:.3} at 10-20 s, {:.3} at 80-90 s, {late:.3} in [{lo:.3}, {hi:.3}] at \
-             110-120 s; burst end {:.0} ms after touchdown",
+            "leg {}: BL {:.3} at 20 s; in [{lo:.3}, {hi:.3}] from 45 to 120 s, [{lo10:.3}, \
+             {hi10:.3}] in the last 10 s; burst end {:.0} ms after touchdown",
             i + 1,
             early[i],
-            settled[i],
             lag * 1e3
         );
         assert!(early[i] > 0.1, "leg {} did not grow from ε", i + 1);
-        assert!(late > 0.2 && late < 0.8, "leg {}: BL {late}", i + 1);
-        assert!(hi - lo < 0.1, "leg {} still moves: [{lo}, {hi}]", i + 1);
+        assert!(lo > 0.3 && hi < 0.7, "leg {}: BL in [{lo}, {hi}]", i + 1);
+        assert!(hi - lo < 0.15, "leg {} wanders: [{lo}, {hi}]", i + 1);
         assert!(
-            (late - settled[i]).abs() < 0.05,
-            "leg {} drifts: {} -> {late}",
-            i + 1,
-            settled[i]
+            hi10 - lo10 < 0.05,
+            "leg {} still moves: [{lo10}, {hi10}]",
+            i + 1
         );
         assert!(
             r.report(&format!("burst_end{}.count", i + 1)) > 50.0,
@@ -83,6 +92,49 @@ fn burst_length_converges_so_that_flexion_ends_just_after_touchdown() {
         assert!(lag > 0.0 && lag < 0.06, "leg {}: lag {lag} s", i + 1);
     }
     assert_eq!(r.report("robot.falls"), 0.0);
+}
+
+#[test]
+fn twist_amplitude_grows_until_the_feet_unload_then_settles() {
+    // Figure 7: A_Tw± grow from 0 while the feet the twist should unload still carry weight;
+    // the roll gyroscope stops the growth once they unload (measured foot contact).
+    let mut r = net("geo2_twist.yaml", &[]);
+    let amp = |r: &Run| {
+        [
+            r.report("twist_amplitude.u0_final"),
+            r.report("twist_amplitude.u1_final"),
+        ]
+    };
+    r.run(60.0);
+    let first = amp(&r);
+    r.run(360.0);
+    let before = amp(&r);
+    r.run(60.0);
+    let last = amp(&r);
+    for k in 0..2 {
+        println!(
+            "A{}: {:.4} rad after 60 s, {:.4} at 420 s, {:.4} at 480 s",
+            ["+", "-"][k],
+            first[k],
+            before[k],
+            last[k]
+        );
+        assert!(first[k] > 0.02, "no growth from 0: {first:?}");
+        assert!(
+            (last[k] - before[k]).abs() < 0.1 * first[k],
+            "still growing in the 8th minute: {before:?} -> {last:?}, first minute {first:?}"
+        );
+    }
+    for i in 1..=4 {
+        let off = r.report(&format!("robot.unloaded{i}"));
+        println!(
+            "foot {i} off the ground {:.0} % of the last 10 s",
+            off * 100.0
+        );
+        assert!(off > 0.2 && off < 0.6, "foot {i}: {off}");
+    }
+    let roll = r.report("robot.max_roll_deg");
+    assert!(roll < 3.0, "rolls {roll}°");
 }
 
 #[test]
