@@ -9,8 +9,9 @@ doc: >
   twist uCPGs, leg synergies, lunge/sway/twist biases from postural control (twist row off
   while walking), the paw-extension reflex, and every adaptive module on at once from the
   start: twist amplitude from 0, knee-flexor burst length from ε, hip–knee phase from 0.5
-  period. A trot emerges within a few simulated minutes. Report: robot.walk_time (first time
-  the forward speed over 10 s reached 1 cm/s), robot.distance, robot.speed (last 10 s),
+  period. The robot shuffles forward on hip swing from the start; after about 80 s the burst
+  length grows and the knees step (docs/geo2.md). Report: robot.walk_time (first time the
+  forward speed over 10 s reached 8 cm/s), robot.distance, robot.speed (last 10 s),
   robot.speed_since_walking, robot.falls; the adapted parameters in the probes.
 include: [lib/geo2_leg.yaml]
 params:
