@@ -45,6 +45,42 @@ pub struct NetworkFile {
     /// The named sensors and actuator commands through which the network meets its plant.
     #[serde(default)]
     pub interface: Option<Interface>,
+    /// Figures `spinet run` draws from the trace when it plots, by name: each is written to
+    /// `<name>.png` in the plot folder. Only in the top-level file.
+    #[serde(default)]
+    pub figures: Map<Figure>,
+}
+
+/// A figure laid out like a paper's: panels stacked over a shared time axis.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Figure {
+    /// Title above the panels [default: the figure's name].
+    #[serde(default)]
+    pub title: Option<String>,
+    /// Time range drawn, `[start, end]` with time units, e.g. `[0 s, 240 s]` [default: the
+    /// whole run].
+    #[serde(default)]
+    pub window: Option<Value>,
+    /// The panels, top to bottom (at least one).
+    #[serde(default)]
+    pub panels: Vec<FigurePanel>,
+}
+
+/// One panel of a figure: signals sharing a y axis, one line each.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FigurePanel {
+    /// Label of the y axis, e.g. `front foot pressure (N)` [default: the signal names].
+    #[serde(default)]
+    pub ylabel: Option<String>,
+    /// Signals drawn, by path as `--signals` takes them (`module.port`, `interface.<input>`).
+    /// At least one. (An `Option`, so a missing list can be told from an empty one.)
+    #[serde(default)]
+    pub signals: Option<Vec<String>>,
+    /// Time range of this panel, `[start, end]`, instead of the figure's.
+    #[serde(default)]
+    pub window: Option<Value>,
 }
 
 /// A parameterised sub-network.
