@@ -26,6 +26,28 @@ pub struct Program {
     pub edges: Vec<Edge>,
     /// A library file: its templates elaborated with their defaults, nothing to run.
     pub library: bool,
+    /// Figures declared in the network file (`figures:`), for `spinet run` to draw.
+    pub figures: Vec<Figure>,
+}
+
+/// A declared figure, checked: every signal it names is in [`Program::signals`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// File name without `.png`.
+    pub name: String,
+    pub title: String,
+    /// `(start, end)` in seconds; `None`: the whole run.
+    pub window: Option<(f64, f64)>,
+    pub panels: Vec<FigurePanel>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct FigurePanel {
+    pub ylabel: String,
+    /// Signal paths, one line each.
+    pub signals: Vec<String>,
+    /// `(start, end)` in seconds, overriding the figure's window.
+    pub window: Option<(f64, f64)>,
 }
 
 #[derive(Debug, Clone)]

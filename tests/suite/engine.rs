@@ -365,3 +365,23 @@ fn batched_kinds_compute_exactly_what_single_modules_do() {
         }
     }
 }
+
+#[test]
+fn declared_figures_compile_to_plain_data_in_seconds() {
+    let path = super::root().join("tests/fixtures/figures.yaml");
+    let c = compile_file(&path, &registry(), &Options::default());
+    let r = c.render();
+    let p = c.result.unwrap_or_else(|_| panic!("{r}"));
+    let f = &p.figures[..];
+    assert_eq!(f.len(), 1);
+    assert_eq!(f[0].name, "response");
+    assert_eq!(f[0].title, "Pulse response of a damped oscillator");
+    assert_eq!(f[0].window, Some((0.0, 2.0)));
+    let panels = &f[0].panels;
+    assert_eq!(panels[0].ylabel, "drive");
+    assert_eq!(panels[0].signals, ["source.y"]);
+    assert_eq!(panels[0].window, None);
+    assert_eq!(panels[1].signals, ["osc.position.y", "half.y"]);
+    // `$zoom_end` is a network parameter: windows are evaluated like any value.
+    assert_eq!(panels[1].window, Some((0.5, 1.5)));
+}

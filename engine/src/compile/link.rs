@@ -2,6 +2,7 @@
 //! the schedule ordered and the signal arena laid out.
 
 use super::elab::{ConnRef, Elab, Inst, Scope};
+use super::figures::{self, Declared};
 use super::{At, Failure};
 use crate::diag::{did_you_mean, Diagnostic, Seg};
 use crate::kind::{ParamType, ParamValue, PortDecl, Slot};
@@ -374,6 +375,7 @@ pub fn link(
     dt: f64,
     duration: Option<f64>,
     iface: Iface,
+    declared: Vec<Declared>,
 ) -> Result<Program, Failure> {
     let Elab {
         insts,
@@ -555,6 +557,7 @@ pub fn link(
         }
         diags.push(d);
     }
+    figures::check_signals(&declared, &signal_names(&insts, &iface), &failed, diags);
     if !diags.is_empty() {
         return Err(Failure::invalid());
     }
@@ -565,7 +568,19 @@ pub fn link(
     }
     p.library = library;
     p.duration = duration;
+    p.figures = declared.into_iter().map(|d| d.figure).collect();
     Ok(p)
+}
+
+/// The names of [`Program::signals`], known before the arena is laid out.
+fn signal_names(insts: &[Inst], iface: &Iface) -> Vec<String> {
+    let outputs = insts.iter().flat_map(|m| {
+        m.outputs
+            .iter()
+            .map(move |p| format!("{}.{}", m.path, p.name))
+    });
+    let inputs = iface.inputs.iter().map(|s| format!("interface.{}", s.0));
+    outputs.chain(inputs).collect()
 }
 
 /// Identity of a single-connection destination.
@@ -841,5 +856,6 @@ fn layout(
         edges,
         library: false,
         duration: None,
+        figures: Vec::new(),
     }
 }

@@ -301,9 +301,13 @@ fn includes(
         let Some(child) = parse(path.clone(), bytes, sources, diags) else {
             continue;
         };
-        for (what, n) in [
-            ("modules", child.spec.modules.len()),
-            ("connections", child.spec.connections.len()),
+        let template_help = "move them into a template and instantiate it where it is needed";
+        // Figures name signals of one whole network, so they belong to its top-level file.
+        let figure_help = "move them into the top-level network file";
+        for (what, n, help) in [
+            ("modules", child.spec.modules.len(), template_help),
+            ("connections", child.spec.connections.len(), template_help),
+            ("figures", child.spec.figures.len(), figure_help),
         ] {
             if n > 0 {
                 diags.push(
@@ -311,7 +315,7 @@ fn includes(
                         format!("included file `{inc}` has {what}; an included file contributes only templates"),
                         Some(Loc::Path { file: child.file, path: vec![Seg::from(what)], key: true, offset: None }),
                     )
-                    .help("move them into a template and instantiate it where it is needed"),
+                    .help(help),
                 );
             }
         }

@@ -6,6 +6,7 @@
 //! Every stage collects all its errors before stopping.
 
 mod elab;
+mod figures;
 mod link;
 mod load;
 
@@ -118,6 +119,7 @@ fn compile_files(
     let library = root.spec.name.is_none()
         && root.spec.modules.is_empty()
         && root.spec.rate.is_none()
+        && root.spec.figures.is_empty()
         && !root.spec.templates.is_empty();
     let name = match &root.spec.name {
         Some(n) => n.clone(),
@@ -137,7 +139,7 @@ fn compile_files(
     let scope = el.network_scope();
     if library {
         el.library_templates(&scope);
-        return link::link(el, name, 1e-3, None, link::Iface::default());
+        return link::link(el, name, 1e-3, None, link::Iface::default(), Vec::new());
     }
     let dt = link::period(&mut el, &scope, &top);
     let duration = link::duration(&mut el, &scope, &top);
@@ -150,9 +152,10 @@ fn compile_files(
         &top,
     );
     let iface = link::interface(&mut el, root.spec.interface.as_ref(), &scope, &top);
+    let figures = figures::declare(&mut el, &scope, &top);
     link::unused_overrides(&mut el);
     // Linking runs even after errors, so one pass reports the connection errors too.
-    link::link(el, name, dt.unwrap_or(1e-3), duration, iface)
+    link::link(el, name, dt.unwrap_or(1e-3), duration, iface, figures)
 }
 
 /// A place in a file, as a YAML path, for diagnostics; or a command-line `--set`.
