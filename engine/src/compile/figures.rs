@@ -137,8 +137,10 @@ fn eval_window(el: &mut Elab, v: Option<&Value>, scope: &Scope, at: &At) -> Opti
             None
         }
         [_, _] => {
-            el.diags
-                .push(bad("a figure's `window` must be finite".to_string()));
+            el.diags.push(
+                bad("a figure's `window` must be finite".to_string())
+                    .help("write two times, e.g. `[0 s, 20 s]`"),
+            );
             None
         }
         _ => {
