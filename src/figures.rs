@@ -6,6 +6,7 @@
 
 use crate::plot::{self, Panel, Series};
 use spinet_engine::kind::Registry;
+use spinet_engine::program::Figure;
 use spinet_engine::{Program, Recorder};
 use std::path::Path;
 
@@ -88,7 +89,35 @@ pub fn draw(c: &Context, dir: &Path) -> Result<Vec<String>, String> {
         plot::panels(&f, &c.program.name, "time (s)", &panels, c.changes)?;
         lines.push(format!("plot: {}", f.display()));
     }
+    // Last, so a declared figure named like a built-in one replaces it.
+    for fig in &c.program.figures {
+        lines.push(declared(c, fig, dir)?);
+    }
     Ok(lines)
+}
+
+/// A figure of the network file's `figures:`: one panel per entry, one line per signal, each
+/// panel over its own window or the figure's (the compiler checked every name).
+fn declared(c: &Context, fig: &Figure, dir: &Path) -> Result<String, String> {
+    let all = (f64::NEG_INFINITY, f64::INFINITY);
+    let mut panels = Vec::with_capacity(fig.panels.len());
+    let mut xranges = Vec::with_capacity(fig.panels.len());
+    for p in &fig.panels {
+        let window = p.window.or(fig.window);
+        let w = window.unwrap_or(all);
+        panels.push(Panel {
+            ylabel: p.ylabel.clone(),
+            series: p
+                .signals
+                .iter()
+                .filter_map(|s| c.series(s, s, 1.0, w))
+                .collect(),
+        });
+        xranges.push(window);
+    }
+    let f = dir.join(format!("{}.png", fig.name));
+    plot::panels_zoomed(&f, &fig.title, "time (s)", &panels, &xranges, c.changes)?;
+    Ok(format!("plot: {}", f.display()))
 }
 
 fn end(c: &Context) -> f64 {

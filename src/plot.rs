@@ -84,18 +84,35 @@ pub fn panels(
     panels: &[Panel],
     marks: &[f64],
 ) -> Result<(), String> {
+    panels_zoomed(path, title, xlabel, panels, &[], marks)
+}
+
+/// Like [`panels`], but panel `i` spans `xranges[i]` when that is given (a declared figure's
+/// window); the other panels share the range of their data.
+pub fn panels_zoomed(
+    path: &Path,
+    title: &str,
+    xlabel: &str,
+    panels: &[Panel],
+    xranges: &[Option<(f64, f64)>],
+    marks: &[f64],
+) -> Result<(), String> {
     fonts();
     let n = panels.len().max(1);
     let root = BitMapBackend::new(path, (1200, 40 + 260 * n as u32)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(title, ("sans-serif", 24)).map_err(err)?;
-    let xr = range(
+    let zoomed = |i: usize| xranges.get(i).copied().flatten();
+    let shared = range(
         panels
             .iter()
-            .flat_map(|p| p.series.iter().flat_map(|s| s.x.iter().copied())),
+            .enumerate()
+            .filter(|(i, _)| zoomed(*i).is_none())
+            .flat_map(|(_, p)| p.series.iter().flat_map(|s| s.x.iter().copied())),
     )
     .unwrap_or((0.0, 1.0));
-    for (area, p) in root.split_evenly((n, 1)).iter().zip(panels) {
+    for (i, (area, p)) in root.split_evenly((n, 1)).iter().zip(panels).enumerate() {
+        let xr = zoomed(i).unwrap_or(shared);
         let yr = range(p.series.iter().flat_map(|s| s.y.iter().copied())).unwrap_or((0.0, 1.0));
         let mut chart = ChartBuilder::on(area)
             .margin(12)
@@ -111,7 +128,8 @@ pub fn panels(
             .axis_desc_style(("sans-serif", 17))
             .draw()
             .map_err(err)?;
-        for &m in marks {
+        // Marks outside the panel's range would be drawn over its margins.
+        for &m in marks.iter().filter(|&&m| m >= xr.0 && m <= xr.1) {
             chart
                 .draw_series(LineSeries::new(
                     [(m, yr.0), (m, yr.1)],

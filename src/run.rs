@@ -1,8 +1,9 @@
 //! `spinet run`: compile, tick for a duration, report, optionally write a trace and plots.
 //!
 //! With a plant in the network (a kind of the `sim` family) the run writes, unless `--no-plot`,
-//! a trace and the plant's figures into `--plot DIR` (default `out/<network>/`). `--at` changes
-//! parameters at a simulated time while the network runs.
+//! a trace and the plant's figures into `--plot DIR` (default `out/<network>/`). The figures
+//! the network file declares under `figures:` are drawn there too, also without a plant when
+//! `--plot` is given. `--at` changes parameters at a simulated time while the network runs.
 
 use crate::{compile_or_report, figures, fmt_num, parse_set, USAGE};
 use clap::{Args, ValueEnum};
@@ -211,6 +212,24 @@ fn plant_signals(program: &Program, reg: &Registry) -> Vec<(String, Slot)> {
     out
 }
 
+/// Add every signal a declared figure draws to the traced set (the compiler checked they
+/// exist), so a narrower `--signals` or the default plant trace still records them.
+fn add_figure_signals(program: &Program, traced: &mut Vec<(String, Slot)>) {
+    let names = program
+        .figures
+        .iter()
+        .flat_map(|f| &f.panels)
+        .flat_map(|p| &p.signals);
+    for name in names {
+        if traced.iter().any(|(n, _)| n == name) {
+            continue;
+        }
+        if let Some(slot) = program.signal(name) {
+            traced.push((name.clone(), slot));
+        }
+    }
+}
+
 fn write_csv(path: &std::path::Path, r: &Recorder) -> Result<(), u8> {
     if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         let _ = std::fs::create_dir_all(d);
@@ -281,6 +300,9 @@ pub fn run(a: RunArgs, reg: &Registry) -> u8 {
                 }
             }
         }
+    }
+    if plot_dir.is_some() {
+        add_figure_signals(&program, &mut traced);
     }
     for s in &a.plot_signals {
         match program.signal(s) {

@@ -233,3 +233,36 @@ fn plot_signals_draws_any_signal_and_rejects_unknown_ones() {
     ]);
     assert_usage_error_suggests(&out, "command.y");
 }
+
+#[test]
+fn run_draws_the_figures_a_network_declares_without_a_plant() {
+    let dir = scratch("figures");
+    let d = dir.to_str().unwrap();
+    // `--signals` names one signal; the figure's others must be recorded all the same.
+    let out = spinet(&[
+        "run",
+        "tests/fixtures/figures.yaml",
+        "--plot",
+        d,
+        "--signals",
+        "half.y",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let png_path = dir.join("response.png");
+    let text = stdout(&out);
+    assert!(
+        text.contains(&format!("plot: {}\n", png_path.display())),
+        "{text}"
+    );
+    let png = std::fs::read(&png_path).unwrap();
+    assert!(
+        png.starts_with(b"\x89PNG\r\n\x1a\n") && png.len() > 10_000,
+        "a real picture"
+    );
+    let trace = std::fs::read_to_string(dir.join("trace.csv")).unwrap();
+    let header: Vec<&str> = trace.lines().next().unwrap().split(',').collect();
+    for s in ["half.y", "source.y", "osc.position.y"] {
+        assert!(header.contains(&s), "{s} not traced: {header:?}");
+    }
+    assert!(trace.lines().count() > 100, "the run was recorded");
+}
