@@ -16,6 +16,18 @@ doc: >
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
+figures:
+  walking:
+    title: "Every adaptive module at once: the development of walking (seed 002 §3.5)"
+    panels:
+      - ylabel: forward position (m)
+        signals: [robot.x]
+      - ylabel: twist amplitude A± (rad)
+        signals: [twist.amp_pos, twist.amp_neg]
+      - ylabel: knee-flexor BL (period)
+        signals: [leg1.burst.burst_length, leg2.burst.burst_length, leg3.burst.burst_length, leg4.burst.burst_length]
+      - ylabel: hip–knee phase Ph (rad)
+        signals: [leg1.phase.phase, leg2.phase.phase, leg3.phase.phase, leg4.phase.phase]
 modules:
   robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 8 cm/s } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }

@@ -14,6 +14,21 @@ doc: >
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
+figures:
+  fig8_burst:
+    title: "Flexion burst length, left rear leg (seed 002 figure 8): burst y_KF and foot contact"
+    panels:
+      - ylabel: (A) start
+        signals: [leg4.kf.y, robot.contact4]
+        window: [0 s, 4 s]
+      - ylabel: (B) settled
+        signals: [leg4.kf.y, robot.contact4]
+        window: [116 s, 120 s]
+      - ylabel: (B) foot force (N)
+        signals: [robot.f4]
+        window: [116 s, 120 s]
+      - ylabel: BL (period)
+        signals: [leg1.burst.burst_length, leg2.burst.burst_length, leg3.burst.burst_length, leg4.burst.burst_length]
 modules:
   robot: { kind: geo2, params: { walk_window: 10 s } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }

@@ -13,6 +13,16 @@ doc: >
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
+figures:
+  fig6_posture:
+    title: "Postural reflex: weight distribution among the legs (seed 002 figure 6; reflex on at 10 s, 360 g on at 25 s, off at 40 s)"
+    panels:
+      - ylabel: foot pressure (N)
+        signals: [robot.f1, robot.f2, robot.f3, robot.f4]
+      - ylabel: imbalance (RMS/mean)
+        signals: [robot.imbalance]
+      - ylabel: postural bias (rad)
+        signals: [posture.lunge, posture.sway]
 modules:
   robot: { kind: geo2, params: { trim: 4 deg, trim_seed: 7, windows: [10 s, 25 s, 27 s, 40 s, 42 s, 55 s] } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }

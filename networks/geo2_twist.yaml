@@ -2,7 +2,7 @@
 spinet: 1
 name: geo2_twist
 rate: 250 Hz
-duration: 240 s
+duration: 600 s
 doc: >
   Seed 002 §3.3.1, figure 7: twist adaptation. The legs stand (no hip or knee CPG output,
   paw reflex on, posture on with the twist row off); the twist AM grows the amplitude of the
@@ -12,6 +12,19 @@ doc: >
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
+figures:
+  fig7_twist:
+    title: "Twist adaptation (seed 002 figure 7)"
+    panels:
+      - ylabel: (A) front feet (N)
+        signals: [robot.f1, robot.f2]
+      - ylabel: (B) A± (rad)
+        signals: [twist.amp_pos, twist.amp_neg]
+      - ylabel: roll (rad)
+        signals: [robot.roll]
+      - ylabel: last 5 s (N)
+        signals: [robot.f1, robot.f2]
+        window: [595 s, 600 s]
 modules:
   robot: { kind: geo2, params: { walk_window: 10 s } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }

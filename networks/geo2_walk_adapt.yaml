@@ -11,6 +11,16 @@ doc: >
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
+figures:
+  fig9_walk_adapt:
+    title: "Phase and burst length adjustment in the walking robot, left fore (leg1) and hind (leg4) legs (seed 002 figure 9)"
+    panels:
+      - ylabel: (A) phase Ph (rad)
+        signals: [leg1.phase.phase, leg4.phase.phase]
+      - ylabel: (B) BL (period)
+        signals: [leg1.burst.burst_length, leg4.burst.burst_length]
+      - ylabel: forward position (m)
+        signals: [robot.x]
 modules:
   robot: { kind: geo2, params: { walk_window: 10 s } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }

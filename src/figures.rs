@@ -139,6 +139,10 @@ fn generic(c: &Context, i: usize, dir: &Path, lines: &mut Vec<String>) -> Result
             })
         })
         .collect();
+    // A measuring kind of the family (a probe) has nothing to draw.
+    if panels.is_empty() {
+        return Ok(());
+    }
     let f = dir.join(format!("{}.png", m.path));
     plot::panels(&f, &m.path, "time (s)", &panels, c.changes)?;
     lines.push(format!("plot: {}", f.display()));
