@@ -400,7 +400,7 @@ struct DelayLine {
 impl DelayLine {
     fn new(b: &Build) -> Result<Self, String> {
         let d = b.number("model_delay")?;
-        if !(d >= 0.0 && d <= 10.0) {
+        if !(0.0..=10.0).contains(&d) {
             return Err(format!(
                 "{}: `model_delay` must be between 0 and 10 s, not {d} s",
                 b.path

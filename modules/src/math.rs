@@ -459,37 +459,68 @@ pub fn pulse() -> KindDecl {
 
 /// Watches a signal and reports its final value, mean, minimum and maximum at the end of a run
 /// (in `spinet run`'s report), from time `from` on.
+/// Running statistics of a measured value: what `probe` and `event_lag` report.
+pub struct Stats {
+    n: u64,
+    sum: f64,
+    min: f64,
+    max: f64,
+    last: f64,
+}
+
+impl Stats {
+    pub fn new() -> Self {
+        Stats {
+            n: 0,
+            sum: 0.0,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+            last: f64::NAN,
+        }
+    }
+    pub fn add(&mut self, v: f64) {
+        self.last = v;
+        self.n += 1;
+        self.sum += v;
+        self.min = self.min.min(v);
+        self.max = self.max.max(v);
+    }
+    pub fn count(&self) -> u64 {
+        self.n
+    }
+    /// `final`, `mean`, `min`, `max`; nothing before the first value.
+    pub fn report(&self, out: &mut dyn FnMut(&str, f64)) {
+        if self.n == 0 {
+            return;
+        }
+        out("final", self.last);
+        out("mean", self.sum / self.n as f64);
+        out("min", self.min);
+        out("max", self.max);
+    }
+}
+
+impl Default for Stats {
+    fn default() -> Self {
+        Stats::new()
+    }
+}
+
 pub fn probe() -> KindDecl {
     struct M {
         u: Slot,
         from: f64,
-        n: u64,
-        sum: f64,
-        min: f64,
-        max: f64,
-        last: f64,
+        stats: Stats,
     }
     impl Module for M {
         fn output(&mut self, _s: &mut Signals) {}
         fn update(&mut self, s: &mut Signals) {
-            if s.time + 1e-12 < self.from {
-                return;
+            if s.time + 1e-12 >= self.from {
+                self.stats.add(s.get(self.u));
             }
-            let v = s.get(self.u);
-            self.last = v;
-            self.n += 1;
-            self.sum += v;
-            self.min = self.min.min(v);
-            self.max = self.max.max(v);
         }
         fn report(&self, out: &mut dyn FnMut(&str, f64)) {
-            if self.n == 0 {
-                return;
-            }
-            out("final", self.last);
-            out("mean", self.sum / self.n as f64);
-            out("min", self.min);
-            out("max", self.max);
+            self.stats.report(out);
         }
     }
     KindDecl::new(
@@ -500,11 +531,7 @@ pub fn probe() -> KindDecl {
             Ok(Box::new(M {
                 u: b.input("u")?,
                 from: b.number("from")?,
-                n: 0,
-                sum: 0.0,
-                min: f64::INFINITY,
-                max: f64::NEG_INFINITY,
-                last: f64::NAN,
+                stats: Stats::new(),
             }))
         },
     )

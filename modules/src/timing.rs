@@ -1,5 +1,6 @@
 //! Timing measurements between signals: when one event happens relative to another.
 
+use crate::math::Stats;
 use spinet_engine::kind::{KindDecl, Module, ParamDecl, Registry, Signals, Slot};
 use spinet_engine::units::Dim;
 
@@ -49,22 +50,13 @@ pub fn event_lag() -> KindDecl {
         last_ref: Option<f64>,
         /// An event waiting for the next reference edge: (its time, lag to the previous one).
         pending: Option<(f64, Option<f64>)>,
-        n: u64,
-        sum: f64,
-        min: f64,
-        max: f64,
-        last: f64,
+        stats: Stats,
     }
     impl M {
         fn record(&mut self, lag: f64, t: f64) {
-            if t + 1e-12 < self.from {
-                return;
+            if t + 1e-12 >= self.from {
+                self.stats.add(lag);
             }
-            self.n += 1;
-            self.sum += lag;
-            self.min = self.min.min(lag);
-            self.max = self.max.max(lag);
-            self.last = lag;
         }
     }
     impl Module for M {
@@ -94,14 +86,8 @@ pub fn event_lag() -> KindDecl {
             }
         }
         fn report(&self, out: &mut dyn FnMut(&str, f64)) {
-            out("count", self.n as f64);
-            if self.n == 0 {
-                return;
-            }
-            out("final", self.last);
-            out("mean", self.sum / self.n as f64);
-            out("min", self.min);
-            out("max", self.max);
+            out("count", self.stats.count() as f64);
+            self.stats.report(out);
         }
     }
     KindDecl::new(
@@ -122,11 +108,7 @@ pub fn event_lag() -> KindDecl {
                 from: b.number("from")?,
                 last_ref: None,
                 pending: None,
-                n: 0,
-                sum: 0.0,
-                min: f64::INFINITY,
-                max: f64::NEG_INFINITY,
-                last: f64::NAN,
+                stats: Stats::new(),
             }))
         },
     )
