@@ -139,13 +139,12 @@ pub fn panels_zoomed(
         }
         for (i, s) in p.series.iter().enumerate() {
             let c = COLORS[i % COLORS.len()];
-            let pts =
-                s.x.iter()
-                    .zip(&s.y)
-                    .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .map(|(&x, &y)| (x, y));
+            let pts = decimate(&s.x, &s.y, xr, 2 * 1200);
+            // plotters joins wide line segments with mitres, which shoot out as spikes where a
+            // dense trace turns back sharply: such traces are drawn one pixel wide.
+            let w = if pts.len() > 2 * 1200 { 1 } else { 2 };
             chart
-                .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+                .draw_series(LineSeries::new(pts, c.stroke_width(w)))
                 .map_err(err)?
                 .label(s.name.as_str())
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], c.stroke_width(3)));
@@ -153,6 +152,57 @@ pub fn panels_zoomed(
         legend(&mut chart)?;
     }
     root.present().map_err(err)
+}
+
+/// The points of a time series as drawn over `bins` columns of `xr`: in each column its first,
+/// lowest, highest and last point, in time order, without repeats. A long trace keeps its
+/// envelope and the chart gets a few thousand points instead of a hundred thousand.
+fn decimate(x: &[f64], y: &[f64], xr: (f64, f64), bins: usize) -> Vec<(f64, f64)> {
+    /// One column: (index, point) of its first, lowest, highest and last point.
+    type Column = [(usize, (f64, f64)); 4];
+    fn flush(out: &mut Vec<(f64, f64)>, mut c: Column) {
+        c.sort_by_key(|e| e.0);
+        for (_, p) in c {
+            if out.last() != Some(&p) {
+                out.push(p);
+            }
+        }
+    }
+    let width = (xr.1 - xr.0) / bins as f64;
+    let mut out = Vec::new();
+    let mut col: Option<(i64, Column)> = None;
+    for (k, (&px, &py)) in x.iter().zip(y).enumerate() {
+        if !(px.is_finite() && py.is_finite()) {
+            continue;
+        }
+        let b = if width > 0.0 {
+            ((px - xr.0) / width).floor() as i64
+        } else {
+            0
+        };
+        let p = (k, (px, py));
+        match &mut col {
+            Some((cb, c)) if *cb == b => {
+                if py < c[1].1 .1 {
+                    c[1] = p;
+                }
+                if py > c[2].1 .1 {
+                    c[2] = p;
+                }
+                c[3] = p;
+            }
+            _ => {
+                if let Some((_, c)) = col.take() {
+                    flush(&mut out, c);
+                }
+                col = Some((b, [p; 4]));
+            }
+        }
+    }
+    if let Some((_, c)) = col {
+        flush(&mut out, c);
+    }
+    out
 }
 
 /// One grid point of a parameter map: its coordinates and, when stable, a value to colour by.
@@ -351,5 +401,25 @@ mod tests {
         .unwrap();
         assert!(std::fs::metadata(&p).unwrap().len() > 1000);
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn decimation_keeps_each_columns_ends_and_envelope_in_time_order() {
+        // 1000 samples of a sawtooth over [0, 10) into 10 columns: per column the first,
+        // lowest, highest and last sample.
+        let x: Vec<f64> = (0..1000).map(|k| k as f64 * 0.01).collect();
+        let y: Vec<f64> = (0..1000).map(|k| ((k * 7) % 13) as f64).collect();
+        let d = decimate(&x, &y, (0.0, 10.0), 10);
+        assert!(d.len() <= 40, "{} points", d.len());
+        assert_eq!(d.first(), Some(&(0.0, 0.0)));
+        assert_eq!(d.last(), Some(&(x[999], y[999])));
+        assert!(d.windows(2).all(|w| w[0].0 <= w[1].0 && w[0] != w[1]));
+        let (lo, hi) = d
+            .iter()
+            .fold((f64::MAX, f64::MIN), |a, p| (a.0.min(p.1), a.1.max(p.1)));
+        assert_eq!((lo, hi), (0.0, 12.0));
+        // A sparse series passes through unchanged.
+        let d = decimate(&x[..5], &y[..5], (0.0, 10.0), 2400);
+        assert_eq!(d.len(), 5);
     }
 }
