@@ -42,9 +42,9 @@ modules:
   leg2: { template: geo2_leg, params: { ph_step: 2 deg } }
   leg3: { template: geo2_leg, params: { ph_step: 2 deg } }
   leg4: { template: geo2_leg, params: { ph_step: 2 deg } }
-  burst_length: { kind: geo2_probe, params: { window: 10 s } }
-  hip_knee_phase: { kind: geo2_probe, params: { window: 10 s } }
-  twist_amplitude: { kind: geo2_probe, params: { window: 10 s } }
+  burst_length: { kind: window_probe, params: { window: 10 s } }
+  hip_knee_phase: { kind: window_probe, params: { window: 10 s } }
+  twist_amplitude: { kind: window_probe, params: { window: 10 s } }
 connections:
   - tw_neg.theta -> tw_pos.peer
   - tw_pos.theta -> tw_neg.peer

@@ -43,9 +43,9 @@ modules:
   leg2: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
   leg3: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
   leg4: { template: geo2_leg, params: { hip_amp: 0 deg, ph0: -36 deg, bl_step: 0.02 } }
-  burst_length: { kind: geo2_probe, params: { window: 10 s } }
-  hip_knee_phase: { kind: geo2_probe, params: { window: 10 s } }
-  twist_amplitude: { kind: geo2_probe, params: { window: 10 s } }
+  burst_length: { kind: window_probe, params: { window: 10 s } }
+  hip_knee_phase: { kind: window_probe, params: { window: 10 s } }
+  twist_amplitude: { kind: window_probe, params: { window: 10 s } }
   # Flexion burst end relative to touchdown, per leg (s; > 0: the burst ends after it).
   burst_end1: { kind: event_lag, params: { threshold: 0.01, from: 60 s } }
   burst_end2: { kind: event_lag, params: { threshold: 0.01, from: 60 s } }

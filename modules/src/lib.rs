@@ -16,6 +16,7 @@ pub mod phase;
 pub mod reflex;
 pub mod rng;
 pub mod timing;
+pub mod window_probe;
 
 /// Register every kind of this crate.
 pub fn register(r: &mut Registry) {
@@ -29,4 +30,5 @@ pub fn register(r: &mut Registry) {
     adapt::register(r);
     learn::register(r);
     timing::register(r);
+    window_probe::register(r);
 }

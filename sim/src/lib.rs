@@ -3,12 +3,10 @@
 use spinet_engine::kind::Registry;
 
 pub mod geo2;
-pub mod geo2_probe;
 pub mod runbot;
 
 /// Register every plant kind of this crate.
 pub fn register(r: &mut Registry) {
     r.add(runbot::runbot());
     r.add(geo2::geo2());
-    r.add(geo2_probe::geo2_probe());
 }

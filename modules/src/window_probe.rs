@@ -1,12 +1,12 @@
-//! `geo2_probe`: end-of-run figures of controller signals for the GEO-II experiments.
+//! `window_probe`: end-of-run figures of any number of signals over the last seconds of a run.
 //!
-//! The adaptive modules of seed 002 expose their adapted parameters (burst length, hip–knee
-//! phase, twist amplitude) as outputs but report nothing, so `spinet run` would print no figure
-//! for them. A probe takes any number of signals and reports, per input k in connection order,
-//! its final value, its mean, min and max over the last `window` seconds (settled or not), and
-//! the value at each time in `at`.
+//! Adaptive modules (seed 002) expose what they adapt (burst length, hip–knee phase, twist
+//! amplitude) as outputs but report nothing; whether it has settled is read off the last
+//! window. A window probe takes any number of signals and reports, per input k in connection
+//! order, its final value, its mean, min and max over the last `window` seconds, and the value
+//! at each time in `at`.
 
-use spinet_engine::kind::{Build, KindDecl, Module, ParamDecl, Signals, Slot};
+use spinet_engine::kind::{Build, KindDecl, Module, ParamDecl, Registry, Signals, Slot};
 use spinet_engine::units::Dim;
 
 struct Probe {
@@ -124,12 +124,15 @@ fn build(b: &Build) -> Result<Box<dyn Module>, String> {
     }))
 }
 
-pub fn geo2_probe() -> KindDecl {
+pub fn register(r: &mut Registry) {
+    r.add(window_probe());
+}
+
+pub fn window_probe() -> KindDecl {
     KindDecl::new(
-        "geo2_probe",
-        "sim",
-        "Report figures of controller signals (GEO-II experiments): per input u<k> (connection \
-         order) its final value, mean/min/max over the last `window` (blocks of `window` \
+        "window_probe",
+        "math",
+        "Reports, per input u<k> (connection order), its final value, mean/min/max over the last `window` (blocks of `window` \
          seconds; the last complete one if the current is under half full) and its value at \
          each time of `at`. Outputs nothing.",
         build,
@@ -148,4 +151,34 @@ pub fn geo2_probe() -> KindDecl {
         "times at which to sample every input",
     ))
     .stateful()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use spinet_engine::harness::Harness;
+    use spinet_engine::kind::ParamValue::{List, Number};
+
+    #[test]
+    fn reports_the_last_window_and_sampled_times() {
+        let mut h = Harness::with_many(
+            &window_probe(),
+            &[("window", Number(1.0)), ("at", List(vec![0.5]))],
+            &[("u", 2)],
+            0.1,
+        )
+        .unwrap();
+        // u0 ramps 0, 1, ..., 29 over 3 s; u1 stays 7.
+        for k in 0..30 {
+            h.set("u.0", k as f64);
+            h.set("u.1", 7.0);
+            h.tick();
+        }
+        let rep: std::collections::HashMap<String, f64> = h.report().into_iter().collect();
+        assert_eq!(rep["u0_final"], 29.0);
+        assert_eq!(rep["u1_mean"], 7.0);
+        // The last complete 1 s block is ten samples ending at 29 or the current one.
+        assert!(rep["u0_max"] == 29.0 && rep["u0_min"] >= 19.0, "{rep:?}");
+        assert_eq!(rep["u0_at_0.5s"], 5.0);
+    }
 }
