@@ -5,7 +5,7 @@ use super::elab::{ConnRef, Elab, Inst, Scope};
 use super::figures::{self, Declared};
 use super::{At, Failure};
 use crate::diag::{did_you_mean, Diagnostic, Seg};
-use crate::kind::{ParamType, ParamValue, PortDecl, Slot};
+use crate::kind::{Build, ParamType, ParamValue, PortDecl, Slot};
 use crate::program::{DelayLine, Edge, IoSignal, ModuleEntry, Program};
 use crate::spec::{Interface, Value};
 use crate::units::{parse_unit, Dim};
@@ -566,10 +566,33 @@ pub fn link(
     for (m, &i) in p.modules.iter_mut().zip(&order) {
         m.level = levels[i];
     }
+    trial_builds(&p, &insts, &order, diags);
+    if !diags.is_empty() {
+        return Err(Failure::invalid());
+    }
     p.library = library;
     p.duration = duration;
     p.figures = declared.into_iter().map(|d| d.figure).collect();
     Ok(p)
+}
+
+/// Build every module once and drop it. A kind checks its own parameters when it builds (a
+/// range, an order between two of them); building here turns a refusal into an error located
+/// at the module, reported by `spinet check`, instead of a bare message when a run starts.
+fn trial_builds(p: &Program, insts: &[Inst], order: &[usize], diags: &mut Vec<Diagnostic>) {
+    for (m, &i) in p.modules.iter().zip(order) {
+        let b = Build {
+            path: &m.path,
+            dt: p.dt * m.every as f64,
+            params: &m.params,
+            param_slots: &m.param_slots,
+            inputs: &m.inputs,
+            outputs: &m.outputs,
+        };
+        if let Err(e) = (insts[i].kind.build)(&b) {
+            diags.push(Diagnostic::new(e, Some(insts[i].at.key_loc())));
+        }
+    }
 }
 
 /// The names of [`Program::signals`], known before the arena is laid out.
