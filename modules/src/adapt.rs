@@ -474,6 +474,7 @@ pub fn burst_length_am() -> KindDecl {
         td: f64,
         beta: f64,
         floor: f64,
+        ceiling: f64,
         dt: f64,
         delay: DelayLine,
         dx: Deriv,
@@ -499,20 +500,23 @@ pub fn burst_length_am() -> KindDecl {
             if let Some(e) = self.edge.step(self.m, self.e) {
                 let bl = self.bl - self.beta * e;
                 if bl.is_finite() {
-                    self.bl = bl.clamp(self.floor, 1.0);
+                    self.bl = bl.clamp(self.floor, self.ceiling);
                 }
             }
         }
     }
     fn build(b: &Build) -> Result<Box<dyn Module>, String> {
         let bl = b.number("initial")?;
-        let floor = b.number("minimum")?;
-        if !(0.0..=1.0).contains(&floor) {
-            return Err(format!("{}: `minimum` must be in [0, 1]", b.path));
-        }
-        if !(floor..=1.0).contains(&bl) {
+        let (floor, ceiling) = (b.number("minimum")?, b.number("maximum")?);
+        if !(0.0 <= floor && floor <= ceiling && ceiling <= 1.0) {
             return Err(format!(
-                "{}: `initial` (ε) must be in [minimum, 1] = [{floor}, 1]",
+                "{}: need 0 ≤ `minimum` ≤ `maximum` ≤ 1, found {floor} and {ceiling}",
+                b.path
+            ));
+        }
+        if !(floor..=ceiling).contains(&bl) {
+            return Err(format!(
+                "{}: `initial` (ε) must be in [minimum, maximum] = [{floor}, {ceiling}]",
                 b.path
             ));
         }
@@ -526,6 +530,7 @@ pub fn burst_length_am() -> KindDecl {
             td: b.number("rate_weight")?,
             beta: b.number("step")?,
             floor,
+            ceiling,
             dt: b.dt,
             delay: DelayLine::new(b)?,
             dx: Deriv::new(),
@@ -545,7 +550,7 @@ pub fn burst_length_am() -> KindDecl {
          e = f_b(S_f + T_d·Ṡ_f − τ_bl)·M: no foot contact at burst end (e = −1) lengthens the \
          burst, contact or rising force (e = +1) shortens it. Rule ΔBL = −β·ē once per burst, ē the \
          mean of e over the burst's falling edge (so the edge straddling touchdown is the fixed \
-         point), BL(0) = ε, BL ∈ [minimum, 1]: at BL = 0 the burst and with it the forward model \
+         point), BL(0) = ε, BL ∈ [minimum, maximum]: at BL = 0 the burst and with it the forward model \
          would fall silent for good, so the AM could never lengthen it again. Derivatives are backward differences \
          (0 on the first step). Seed 002 adds S_f and Ṡ_f directly; T_d = `rate_weight` gives \
          the sum consistent units. Output BL binds to the flexor ARR's `burst_length`.",
@@ -579,6 +584,12 @@ pub fn burst_length_am() -> KindDecl {
         Dim::NONE,
         0.01,
         "shortest burst the AM may set",
+    ))
+    .param(ParamDecl::number(
+        "maximum",
+        Dim::NONE,
+        1.0,
+        "longest burst the AM may set",
     ))
     .param(model_delay_param())
     .stateful()
@@ -782,6 +793,33 @@ mod tests {
         close(h.get("error"), 0.0);
         step(&mut h, 0.2, 2.0); // one correction per edge
         close(h.get("burst_length"), 0.01 + 0.5 / 3.0);
+    }
+
+    #[test]
+    fn burst_length_stays_within_its_bounds() {
+        let mut h = Harness::new(
+            &burst_length_am(),
+            &[
+                ("step", Number(0.3)),
+                ("initial", Number(0.05)),
+                ("maximum", Number(0.4)),
+            ],
+            0.1,
+        )
+        .unwrap();
+        // Falling edges with the foot off the ground: each lengthens BL by β until the cap.
+        for _ in 0..5 {
+            step(&mut h, 1.0, 0.0);
+            step(&mut h, 0.5, 0.0);
+            step(&mut h, 0.5, 0.0);
+        }
+        close(h.get("burst_length"), 0.4);
+        let bad = Harness::new(
+            &burst_length_am(),
+            &[("minimum", Number(0.5)), ("maximum", Number(0.2))],
+            0.1,
+        );
+        assert!(bad.is_err());
     }
 
     #[test]

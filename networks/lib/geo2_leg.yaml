@@ -28,6 +28,7 @@ templates:
       paw_th: 1.0               # paw-extension threshold τ_i (N)
       bl0: 0.01                 # BL(0) = ε
       bl_step: 0.02             # β of the burst-length AM: ΔBL per burst
+      bl_max: 0.6               # longest flexion burst: the leg stands at least ~half the cycle (docs/geo2.md)
       bl_th: 1.5                # τ_bl (N)
       bl_td: 0.02 s             # weight of Ṡ_f
       ph0: 180 deg              # Ph(0) = 0.5 of a period
@@ -46,7 +47,7 @@ templates:
       sway: { kind: gain, params: { k: -1 } }
       syn: { kind: leg_synergy, params: { hip_per_flex: 0.5, hip_per_rotate: 1 } }
       paw: { kind: paw_extension, params: { threshold: $paw_th } }
-      burst: { kind: burst_length_am, params: { threshold: $bl_th, rate_weight: $bl_td, step: $bl_step, initial: $bl0, model_delay: $fm_delay } }
+      burst: { kind: burst_length_am, params: { threshold: $bl_th, rate_weight: $bl_td, step: $bl_step, initial: $bl0, maximum: $bl_max, model_delay: $fm_delay } }
       phase: { kind: phase_am, params: { threshold: $ph_th, step: $ph_step, initial: $ph0, model_delay: $fm_delay } }
     connections:
       - hf.theta -> he.peer

@@ -149,3 +149,17 @@ fn the_full_network_moves_forward_and_is_deterministic() {
     b.run(60.0);
     assert_eq!(d.to_bits(), b.report("robot.distance").to_bits());
 }
+
+#[test]
+fn the_full_network_walks_ten_minutes_without_collapsing() {
+    // Without the cap on burst length (geo2_leg.yaml `bl_max`) the knee-flexor bursts crept up
+    // to the whole period after ~5 minutes of walking and the robot sank onto its belly.
+    let mut r = net("geo2.yaml", &[]);
+    r.run(300.0);
+    let half = r.report("robot.distance");
+    r.run(300.0);
+    let end = r.report("robot.distance");
+    println!("distance {half:.2} m at 300 s, {end:.2} m at 600 s");
+    assert_eq!(r.report("robot.falls"), 0.0);
+    assert!(end - half > 5.0, "stalled: {half} -> {end}");
+}
