@@ -488,15 +488,18 @@ impl Stats {
     pub fn count(&self) -> u64 {
         self.n
     }
+    /// (mean, min, max), or None before the first value.
+    pub fn mean_min_max(&self) -> Option<(f64, f64, f64)> {
+        (self.n > 0).then(|| (self.sum / self.n as f64, self.min, self.max))
+    }
     /// `final`, `mean`, `min`, `max`; nothing before the first value.
     pub fn report(&self, out: &mut dyn FnMut(&str, f64)) {
-        if self.n == 0 {
-            return;
+        if let Some((mean, min, max)) = self.mean_min_max() {
+            out("final", self.last);
+            out("mean", mean);
+            out("min", min);
+            out("max", max);
         }
-        out("final", self.last);
-        out("mean", self.sum / self.n as f64);
-        out("min", self.min);
-        out("max", self.max);
     }
 }
 

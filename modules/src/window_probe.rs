@@ -6,6 +6,7 @@
 //! order, its final value, its mean, min and max over the last `window` seconds, and the value
 //! at each time in `at`.
 
+use crate::math::Stats;
 use spinet_engine::kind::{Build, KindDecl, Module, ParamDecl, Registry, Signals, Slot};
 use spinet_engine::units::Dim;
 
@@ -16,16 +17,10 @@ struct Probe {
     /// Per input: value at each `at` time (NaN until reached).
     at_values: Vec<Vec<f64>>,
     last: Vec<f64>,
-    /// Per input: sum, min, max over the current window block.
-    sum: Vec<f64>,
-    min: Vec<f64>,
-    max: Vec<f64>,
-    n: u64,
-    /// Statistics of the previous complete block (`prev_n` = 0: none yet).
-    prev_sum: Vec<f64>,
-    prev_min: Vec<f64>,
-    prev_max: Vec<f64>,
-    prev_n: u64,
+    /// Per input: statistics of the finite values of the current block of `window` seconds,
+    /// and of the previous complete block.
+    cur: Vec<Stats>,
+    prev: Vec<Stats>,
     block_start: f64,
     time: f64,
 }
@@ -36,24 +31,16 @@ impl Module for Probe {
     fn update(&mut self, s: &mut Signals) {
         self.time = s.time;
         if s.time - self.block_start >= self.window {
-            // Keep the block just ended, start a new one (preallocated buffers, no allocation).
-            self.prev_sum.copy_from_slice(&self.sum);
-            self.prev_min.copy_from_slice(&self.min);
-            self.prev_max.copy_from_slice(&self.max);
-            self.prev_n = self.n;
-            self.sum.fill(0.0);
-            self.min.fill(f64::INFINITY);
-            self.max.fill(f64::NEG_INFINITY);
-            self.n = 0;
+            // Keep the block just ended, start a new one (no allocation: the buffers swap).
+            std::mem::swap(&mut self.cur, &mut self.prev);
+            self.cur.iter_mut().for_each(|st| *st = Stats::new());
             self.block_start = s.time;
         }
         for (j, &slot) in self.u.iter().enumerate() {
             let v = s.get(slot);
             self.last[j] = v;
             if v.is_finite() {
-                self.sum[j] += v;
-                self.min[j] = self.min[j].min(v);
-                self.max[j] = self.max[j].max(v);
+                self.cur[j].add(v);
             }
             for (a, &t) in self.at.iter().enumerate() {
                 if self.at_values[j][a].is_nan() && s.time >= t {
@@ -61,27 +48,19 @@ impl Module for Probe {
                 }
             }
         }
-        self.n += 1;
     }
 
     fn report(&self, out: &mut dyn FnMut(&str, f64)) {
         // The last `window` seconds: the current block if it is complete enough, else the
         // previous complete block.
-        let cur_len = self.time - self.block_start;
-        let use_prev = cur_len < 0.5 * self.window && self.prev_n > 0;
+        let use_prev = self.time - self.block_start < 0.5 * self.window;
         for j in 0..self.u.len() {
             out(&format!("u{j}_final"), self.last[j]);
-            let (mean, min, max) = if use_prev {
-                (
-                    self.prev_sum[j] / self.prev_n as f64,
-                    self.prev_min[j],
-                    self.prev_max[j],
-                )
-            } else if self.n > 0 {
-                (self.sum[j] / self.n as f64, self.min[j], self.max[j])
-            } else {
-                (f64::NAN, f64::NAN, f64::NAN)
+            let block = match self.prev[j].mean_min_max() {
+                Some(prev) if use_prev => Some(prev),
+                _ => self.cur[j].mean_min_max(),
             };
+            let (mean, min, max) = block.unwrap_or((f64::NAN, f64::NAN, f64::NAN));
             out(&format!("u{j}_mean"), mean);
             out(&format!("u{j}_min"), min);
             out(&format!("u{j}_max"), max);
@@ -110,14 +89,8 @@ fn build(b: &Build) -> Result<Box<dyn Module>, String> {
         at,
         window,
         last: vec![f64::NAN; k],
-        sum: vec![0.0; k],
-        min: vec![f64::INFINITY; k],
-        max: vec![f64::NEG_INFINITY; k],
-        n: 0,
-        prev_sum: vec![0.0; k],
-        prev_min: vec![0.0; k],
-        prev_max: vec![0.0; k],
-        prev_n: 0,
+        cur: (0..k).map(|_| Stats::new()).collect(),
+        prev: (0..k).map(|_| Stats::new()).collect(),
         block_start: 0.0,
         time: 0.0,
         u,
