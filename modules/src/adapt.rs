@@ -544,16 +544,16 @@ pub fn burst_length_am() -> KindDecl {
     KindDecl::new(
         "burst_length_am",
         "adapt",
-        "Burst-length adaptive module (seed 002 §2.4.2 eqs 12–15). Forward model: \
-         M = f_h(−ẋ_KF), active while the knee-flexor burst is terminating (as it was \
-         `model_delay` ago). Comparison: \
-         e = f_b(S_f + T_d·Ṡ_f − τ_bl)·M: no foot contact at burst end (e = −1) lengthens the \
-         burst, contact or rising force (e = +1) shortens it. Rule ΔBL = −β·ē once per burst, ē the \
-         mean of e over the burst's falling edge (so the edge straddling touchdown is the fixed \
-         point), BL(0) = ε, BL ∈ [minimum, maximum]: at BL = 0 the burst and with it the forward model \
-         would fall silent for good, so the AM could never lengthen it again. Derivatives are backward differences \
-         (0 on the first step). Seed 002 adds S_f and Ṡ_f directly; T_d = `rate_weight` gives \
-         the sum consistent units. Output BL binds to the flexor ARR's `burst_length`.",
+        "Burst-length adaptive module (seed 002 §2.4.2 eqs 12–15). Forward model: M = f_h(−ẋ_KF), \
+         active while the knee-flexor burst is terminating (as it was `model_delay` ago). \
+         Comparison: e = f_b(S_f + T_d·Ṡ_f − τ_bl)·M: no foot contact at burst end (e = −1) \
+         lengthens the burst, contact or rising force (e = +1) shortens it. Rule ΔBL = −β·ē once \
+         per burst, ē the mean of e over the burst's falling edge (so the edge straddling \
+         touchdown is the fixed point), BL(0) = ε, BL ∈ [minimum, maximum]: at BL = 0 the burst \
+         and with it the forward model would fall silent for good, so the AM could never lengthen \
+         it again. Derivatives are backward differences (0 on the first step). Seed 002 adds S_f \
+         and Ṡ_f directly; T_d = `rate_weight` gives the sum consistent units. Output BL binds to \
+         the flexor ARR's `burst_length`.",
         build,
     )
     .input(
@@ -657,11 +657,12 @@ pub fn phase_am() -> KindDecl {
     KindDecl::new(
         "phase_am",
         "adapt",
-        "Hip–knee phase adaptive module (seed 002 §2.4.3 eqs 16–19). Forward model: \
-         M = f_h(ẋ_KF), active while the knee-flexor burst rises (as it did `model_delay` ago); comparison \
-         e = f_b(S_f − τ_ph)·M; rule ΔPh = −β·ē once per burst, ē the mean of e over the rising edge. Ph(0) = \
-         Ph0 = 0.5 of a period in the paper, i.e. π here (phases are angles), kept in [0, 2π). \
-         Output Ph binds to the knee ARR's `phase_shift` (with its `delta` 0).",
+        "Hip–knee phase adaptive module (seed 002 §2.4.3 eqs 16–19). Forward model: M = \
+         f_h(ẋ_KF), active while the knee-flexor burst rises (as it did `model_delay` ago); \
+         comparison e = f_b(S_f − τ_ph)·M; rule ΔPh = −β·ē once per burst, ē the mean of e over \
+         the rising edge. Ph(0) = Ph0 = 0.5 of a period in the paper, i.e. π here (phases are \
+         angles), kept in [0, 2π). Output Ph binds to the knee ARR's `phase_shift` (with its \
+         `delta` 0).",
         build,
     )
     .input("x", None, "efference copy of the knee-flexor burst")
