@@ -304,7 +304,16 @@ pub fn parse_expr(text: &str) -> Result<Expr, ExprError> {
     let e = p.expr(0)?;
     p.skip_ws();
     if p.pos < p.src.len() {
-        return Err(p.err("unexpected text"));
+        let mut err = p.err("unexpected text");
+        // `0.6 N m`: a second unit after a space reads as stray text.
+        let word: String = p.rest().chars().take_while(|c| c.is_alphabetic()).collect();
+        if unit(&word).is_some() {
+            let fixed = format!("{}*{}", p.src[..p.pos].trim_end(), p.rest());
+            err.help = Some(format!(
+                "units multiply with `*` or `·`, not a space: `{fixed}`"
+            ));
+        }
+        return Err(err);
     }
     Ok(e)
 }
