@@ -87,7 +87,8 @@ impl Executor {
                 (Some(batch), n) if n > 1 => batch(&builds),
                 _ => (kind.build)(&builds[0]),
             };
-            modules.push(module.map_err(|e| format!("{}: {e}", m.path))?);
+            // A kind's build error already names the module.
+            modules.push(module?);
             members.push(i..j);
             i = j;
         }
