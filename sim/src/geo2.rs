@@ -65,8 +65,9 @@ pub fn geo2() -> KindDecl {
          pressure sensors, a roll gyroscope. Legs 1 front-left, 2 front-right, 3 rear-right, \
          4 rear-left. Hip + = foot forward, knee + = flexed, twist + = front half left side up \
          (unloads feet 1 and 3). Inputs are servo position commands; `payload` (kg) loads the \
-         front half. Report: distance and speed from the body's displacement, time until \
-         walking, falls, foot-force imbalance in the `windows`.",
+         front half. Report: distance, path length, heading and speed from the body's \
+         displacement, time until walking, falls, how far the loaded feet slid, foot-force \
+         imbalance in the `windows`.",
         build,
     );
     for i in 1..=4 {
@@ -153,6 +154,11 @@ pub fn geo2() -> KindDecl {
     .output("height", Some(Dim::LENGTH), "body centre height")
     .output("vx", Some(Dim::VELOCITY), "body centre forward velocity")
     .output(
+        "heading",
+        Some(Dim::ANGLE),
+        "direction the body faces in the ground plane (+ = turned left)",
+    )
+    .output(
         "speed",
         Some(Dim::VELOCITY),
         "forward speed over the last `walk_window`",
@@ -168,6 +174,11 @@ pub fn geo2() -> KindDecl {
         "foot-force imbalance: RMS deviation of the four forces from their mean, over the mean",
     )
     .output("front_share", None, "share of the weight on the front feet")
+    .output(
+        "slide",
+        Some(Dim::VELOCITY),
+        "foot sliding: mean over the feet of the ground speed of a loaded foot's contact point, averaged over `walk_window` (a planted foot: 0)",
+    )
     .output(
         "fallen",
         None,
@@ -361,10 +372,12 @@ struct Slots {
     y: Slot,
     height: Slot,
     vx: Slot,
+    heading: Slot,
     speed: Slot,
     walking: Slot,
     imbalance: Slot,
     front_share: Slot,
+    slide: Slot,
     fallen: Slot,
 }
 
@@ -381,8 +394,15 @@ struct Sensed {
     twist: f64,
     pos: [f64; 3],
     vx: f64,
+    /// Direction the body faces in the ground plane, from rear to front half (rad, + = left).
+    heading: f64,
     imbalance: f64,
     front_share: f64,
+    /// Horizontal speed of each foot's contact point while loaded (m/s), 0 when lifted.
+    foot_slide: [f64; 4],
+    /// Mean over the four feet of the horizontal speed of the contact point while the foot
+    /// is loaded (m/s): 0 for feet that are lifted or stand still.
+    slide: f64,
 }
 
 #[derive(Clone, Copy)]
@@ -445,6 +465,15 @@ pub struct Geo2 {
     /// Per foot: share of time off the ground, exponential average over `walk_window`.
     unloaded: [f64; 4],
     unloaded_decay: f64,
+    foot_r: f64,
+    /// Per foot: distance its contact point slid over the ground while loaded (m).
+    slid: [f64; 4],
+    /// `Sensed::slide`, exponential average over `walk_window`.
+    slide_avg: f64,
+    /// Length of the body centre's path over the ground, summed over 1 s segments so the
+    /// body's vibration within a stride does not count (m), and where the last segment began.
+    path: f64,
+    path_from: [f64; 2],
 }
 
 fn v3(x: f64, y: f64, z: f64) -> Vector {
@@ -569,10 +598,12 @@ fn build(b: &Build) -> Result<Box<dyn Module>, String> {
         y: b.output("y")?,
         height: b.output("height")?,
         vx: b.output("vx")?,
+        heading: b.output("heading")?,
         speed: b.output("speed")?,
         walking: b.output("walking")?,
         imbalance: b.output("imbalance")?,
         front_share: b.output("front_share")?,
+        slide: b.output("slide")?,
         fallen: b.output("fallen")?,
     };
     let walk_window = pos("walk_window")?;
@@ -831,6 +862,11 @@ impl Geo2 {
             max_twist: 0.0,
             unloaded: [0.0; 4],
             unloaded_decay: 0.0,
+            foot_r: g.foot_r,
+            slid: [0.0; 4],
+            slide_avg: 0.0,
+            path: 0.0,
+            path_from: [0.0; 2],
         };
         bot.sense(&[0.0; 4]);
         bot.start = bot.s.pos;
@@ -856,6 +892,21 @@ impl Geo2 {
             let on = self.s.contact[i];
             self.s.contact[i] = f > if on { 0.5 } else { 1.0 } * self.contact_on;
         }
+        // Foot sliding: a walking foot stands still while it carries weight, a dragged foot
+        // slides. The contact point is the bottom of the ball; its velocity includes the
+        // shank's rotation, so a foot rolling over the ground does not count as sliding.
+        let mut slide = 0.0;
+        for i in 0..4 {
+            self.s.foot_slide[i] = 0.0;
+            if self.s.contact[i] {
+                let p = self.world.colliders[self.feet[i]].translation()
+                    - Vector::Z * self.foot_r as Real;
+                let v = self.world.bodies[self.shank[i]].velocity_at_point(p);
+                self.s.foot_slide[i] = (v.x as f64).hypot(v.y as f64);
+            }
+            slide += 0.25 * self.s.foot_slide[i];
+        }
+        self.s.slide = slide;
         self.s.twist = angle_about(rear.inverse() * front, Vector::X);
         let roll_of = |q: Rotation| (q * Vector::Y).z.clamp(-1.0, 1.0).asin() as f64;
         let pitch_of = |q: Rotation| (q * Vector::X).z.clamp(-1.0, 1.0).asin() as f64;
@@ -873,6 +924,8 @@ impl Geo2 {
             c.z as f64,
         ];
         self.s.vx = 0.5 * (br.linvel().x + bf.linvel().x) as f64;
+        let axis = bf.translation() - br.translation();
+        self.s.heading = (axis.y as f64).atan2(axis.x as f64);
         let total: f64 = force.iter().sum();
         if total > 0.25 * self.weight {
             let mean = total / 4.0;
@@ -914,6 +967,11 @@ impl Geo2 {
             self.fallen = true;
             self.fall_time = self.time;
         }
+        if self.ticks % (10 * self.sample_every) == 0 {
+            let [x, y, _] = self.s.pos;
+            self.path += (x - self.path_from[0]).hypot(y - self.path_from[1]);
+            self.path_from = [x, y];
+        }
         if self.ticks % self.sample_every == 0 {
             let n = self.ring.len();
             self.ring[self.ring_pos] = self.s.pos[0];
@@ -934,7 +992,9 @@ impl Geo2 {
         for i in 0..4 {
             let off = if self.s.contact[i] { 0.0 } else { 1.0 };
             self.unloaded[i] = off + (self.unloaded[i] - off) * self.unloaded_decay;
+            self.slid[i] += self.s.foot_slide[i] * self.tick_dt;
         }
+        self.slide_avg = self.s.slide + (self.slide_avg - self.s.slide) * self.unloaded_decay;
         let (imb, front) = (self.s.imbalance, self.s.front_share);
         if imb.is_finite() {
             for w in &mut self.windows {
@@ -967,10 +1027,12 @@ impl Module for Geo2 {
         s.set(z.y, self.s.pos[1]);
         s.set(z.height, self.s.pos[2]);
         s.set(z.vx, self.s.vx);
+        s.set(z.heading, self.s.heading);
         s.set(z.speed, self.speed);
         s.set(z.walking, if self.walk_time.is_some() { 1.0 } else { 0.0 });
         s.set(z.imbalance, self.s.imbalance);
         s.set(z.front_share, self.s.front_share);
+        s.set(z.slide, self.slide_avg);
         s.set(z.fallen, if self.fallen { 1.0 } else { 0.0 });
     }
 
@@ -1022,6 +1084,8 @@ impl Module for Geo2 {
     fn report(&self, out: &mut dyn FnMut(&str, f64)) {
         out("distance", self.s.pos[0]);
         out("lateral", self.s.pos[1]);
+        out("path", self.path);
+        out("heading_deg", self.s.heading / DEG);
         out(
             "mean_speed",
             if self.time > 0.0 {
@@ -1030,6 +1094,9 @@ impl Module for Geo2 {
                 0.0
             },
         );
+        if self.time > 0.0 {
+            out("path_speed", self.path / self.time);
+        }
         out("speed", self.speed);
         if let Some(t) = self.walk_time {
             out("walk_time", t);
@@ -1046,6 +1113,14 @@ impl Module for Geo2 {
         }
         for (i, u) in self.unloaded.iter().enumerate() {
             out(&format!("unloaded{}", i + 1), *u);
+        }
+        // How much of the walking is stepping: the distance a loaded foot slid, per foot,
+        // against the distance the body went. A shuffle slides its feet about as far as it
+        // goes; a stepping gait plants them.
+        let slid = self.slid.iter().sum::<f64>() / 4.0;
+        out("foot_slide", slid);
+        if self.s.pos[0].abs() > 0.05 {
+            out("slide_per_distance", slid / self.s.pos[0].abs());
         }
         out("max_roll_deg", self.max_roll / DEG);
         out("max_twist_deg", self.max_twist / DEG);
@@ -1163,6 +1238,33 @@ mod tests {
         for fi in f {
             assert!((fi - total / 4.0).abs() < 0.5, "{f:?}");
         }
+    }
+
+    fn reported(h: &Harness, name: &str) -> f64 {
+        h.report()
+            .into_iter()
+            .find(|(k, _)| k == name)
+            .unwrap_or_else(|| panic!("no report `{name}`"))
+            .1
+    }
+
+    #[test]
+    fn planted_feet_do_not_slide_and_gathered_feet_do() {
+        let mut h = Harness::new(&geo2(), &[], 0.004).unwrap();
+        stand(&mut h);
+        h.ticks(500);
+        let (still, path) = (reported(&h, "foot_slide"), reported(&h, "path"));
+        // Front feet back and rear feet forward: the span between them shrinks by ~4 cm while
+        // all four carry weight, so they must slide over the ground.
+        for (i, hip) in [(1, 10.0), (2, 10.0), (3, 30.0), (4, 30.0)] {
+            h.set(&format!("hip{i}"), hip * DEG);
+        }
+        h.ticks(500);
+        let gathered = reported(&h, "foot_slide");
+        eprintln!("standing: slid {still} m, path {path} m; gathered: slid {gathered} m");
+        assert!(still < 0.002, "a standing robot's feet slid {still} m");
+        assert!(path < 0.01, "a standing robot went {path} m");
+        assert!(gathered - still > 0.005, "gathering slid the feet {gathered} m");
     }
 
     #[test]
