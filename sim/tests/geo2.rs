@@ -150,16 +150,57 @@ fn the_full_network_moves_forward_and_is_deterministic() {
     assert_eq!(d.to_bits(), b.report("robot.distance").to_bits());
 }
 
+/// The control of the walking experiment: every adaptive module frozen at its initial value
+/// (A± = 0, BL = ε, Ph = 0.5 period). The hips still swing, so the robot shuffles.
+const FROZEN: [(&str, &str); 3] = [
+    ("twist_rate", "0 deg/s"),
+    ("bl_step", "0"),
+    ("ph_step", "0 deg"),
+];
+
 #[test]
-fn the_full_network_walks_ten_minutes_without_collapsing() {
-    // Without the cap on burst length (geo2_leg.yaml `bl_max`) the knee-flexor bursts crept up
-    // to the whole period after ~5 minutes of walking and the robot sank onto its belly.
+fn walking_emerges_with_the_adaptive_modules_and_lasts_ten_minutes() {
+    let mut frozen = net("geo2.yaml", &FROZEN);
+    frozen.run(60.0);
+    let x = frozen.report("robot.path");
+    frozen.run(60.0);
+    let shuffle = frozen.report("robot.path") - x;
+    let shuffle_slide = frozen.report("robot.slide_per_distance");
+
     let mut r = net("geo2.yaml", &[]);
     r.run(300.0);
-    let half = r.report("robot.distance");
-    r.run(300.0);
-    let end = r.report("robot.distance");
-    println!("distance {half:.2} m at 300 s, {end:.2} m at 600 s");
+    let half = r.report("robot.path");
+    r.run(240.0);
+    let x = r.report("robot.path");
+    r.run(60.0);
+    let end = r.report("robot.path");
+    let walk = end - x;
+    let slide = r.report("robot.slide_per_distance");
+    println!(
+        "frozen: {shuffle:.2} m per minute, slide {shuffle_slide:.2} m/m; adaptive: {walk:.2} m \
+         in the 10th minute, {half:.1} m at 300 s, {end:.1} m at 600 s, slide {slide:.2} m/m"
+    );
     assert_eq!(r.report("robot.falls"), 0.0);
-    assert!(end - half > 5.0, "stalled: {half} -> {end}");
+    assert!(walk > 1.6 * shuffle, "{walk} m against {shuffle} m frozen");
+    assert!(
+        slide < 0.75 * shuffle_slide,
+        "feet slide {slide} m per m walked, frozen {shuffle_slide}"
+    );
+    // Without a cap on burst length (geo2_leg.yaml `bl_max`) the bursts crept up to the whole
+    // period after ~5 minutes and the robot sank onto its belly.
+    assert!(end - half > 12.0, "stalled: {half} -> {end}");
+}
+
+#[test]
+fn with_the_payload_the_robot_keeps_walking_and_steps() {
+    let mut r = net("geo2_payload.yaml", &[]);
+    r.run(600.0);
+    let path = r.report("robot.path");
+    let bl: Vec<f64> = (1..=4)
+        .map(|i| r.signal(&format!("leg{i}.burst.burst_length")))
+        .collect();
+    println!("payload: {path:.2} m of path in 600 s, BL {bl:?}");
+    assert_eq!(r.report("robot.falls"), 0.0);
+    assert!(path > 8.0, "{path} m");
+    assert!(bl.iter().all(|&b| b > 0.3), "the knees do not step: {bl:?}");
 }
