@@ -198,6 +198,27 @@ connections: [left.a.y -> k.u]"
 }
 
 #[test]
+fn a_bare_zero_needs_no_unit() {
+    // Zero is zero in every unit; any other bare number for a dimensioned parameter is an
+    // error (fixture `needs_unit`).
+    let text = format!(
+        "{HEAD}params:
+  rate: 2 Hz
+modules:
+  a: {{ kind: sine, params: {{ frequency: $rate, phase: 0 }} }}"
+    );
+    for rate in ["0", "0 Hz"] {
+        let p = compile_with(&text, &[("rate", rate)]);
+        let m = p.modules.iter().find(|x| x.path == "a").unwrap();
+        for (name, v) in &m.params {
+            if name == "frequency" || name == "phase" {
+                assert_eq!(*v, spinet_engine::kind::ParamValue::Number(0.0), "{name}");
+            }
+        }
+    }
+}
+
+#[test]
 fn interface_outputs_are_clamped_and_nan_becomes_safe() {
     let p = compile(&format!(
         "{HEAD}modules:

@@ -332,7 +332,9 @@ impl<'a> Elab<'a> {
     }
 
     fn check_dim(&mut self, q: Quantity, want: Dim, what: &str, at: &At) -> Result<f64, Reported> {
-        if q.dim == want {
+        // A bare 0 is zero in every unit (all of spinet's units are scale factors), so
+        // `gain: 0` or `--set twist_rate=0` switches something off without a unit to spell.
+        if q.dim == want || (q.dim == Dim::NONE && q.value == 0.0) {
             return Ok(q.value);
         }
         if !q.value.is_finite() {
