@@ -11,8 +11,8 @@ doc: >
   from 0, knee-flexor burst length from ε, hip–knee phase from 0.5 period. The hip swing is
   small and fixed (5°). First the twist grows and the robot shuffles; the phase slides until
   the front knees flex as their feet unload (~70 s), the front bursts grow to the 0.5 cap and
-  the robot speeds up from ~3 to ~7 cm/s (docs/geo2.md). The control: `--set twist_rate=0deg/s
-  --set bl_step=0 --set ph_step=0deg` freezes every AM. Report: robot.walk_time (first time the
+  the robot speeds up from ~3 to ~7 cm/s (docs/geo2.md). The control: `--set twist_rate=0
+  --set bl_step=0 --set ph_step=0` freezes every AM. Report: robot.walk_time (first time the
   forward speed over 10 s reached 6 cm/s, about twice the frozen shuffle), robot.distance,
   robot.path and robot.path_speed (along the ground, the robot may turn), robot.speed (last
   10 s), robot.slide_per_distance (how far the loaded feet slid per metre walked),

@@ -1264,7 +1264,10 @@ mod tests {
         eprintln!("standing: slid {still} m, path {path} m; gathered: slid {gathered} m");
         assert!(still < 0.002, "a standing robot's feet slid {still} m");
         assert!(path < 0.01, "a standing robot went {path} m");
-        assert!(gathered - still > 0.005, "gathering slid the feet {gathered} m");
+        assert!(
+            gathered - still > 0.005,
+            "gathering slid the feet {gathered} m"
+        );
     }
 
     #[test]

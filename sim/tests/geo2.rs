@@ -152,11 +152,7 @@ fn the_full_network_moves_forward_and_is_deterministic() {
 
 /// The control of the walking experiment: every adaptive module frozen at its initial value
 /// (A± = 0, BL = ε, Ph = 0.5 period). The hips still swing, so the robot shuffles.
-const FROZEN: [(&str, &str); 3] = [
-    ("twist_rate", "0 deg/s"),
-    ("bl_step", "0"),
-    ("ph_step", "0 deg"),
-];
+const FROZEN: [(&str, &str); 3] = [("twist_rate", "0"), ("bl_step", "0"), ("ph_step", "0")];
 
 #[test]
 fn walking_emerges_with_the_adaptive_modules_and_lasts_ten_minutes() {
