@@ -400,9 +400,6 @@ struct Sensed {
     front_share: f64,
     /// Horizontal speed of each foot's contact point while loaded (m/s), 0 when lifted.
     foot_slide: [f64; 4],
-    /// Mean over the four feet of the horizontal speed of the contact point while the foot
-    /// is loaded (m/s): 0 for feet that are lifted or stand still.
-    slide: f64,
 }
 
 #[derive(Clone, Copy)]
@@ -468,7 +465,7 @@ pub struct Geo2 {
     foot_r: f64,
     /// Per foot: distance its contact point slid over the ground while loaded (m).
     slid: [f64; 4],
-    /// `Sensed::slide`, exponential average over `walk_window`.
+    /// Mean sliding speed of the four feet, exponential average over `walk_window`.
     slide_avg: f64,
     /// Length of the body centre's path over the ground, summed over 1 s segments so the
     /// body's vibration within a stride does not count (m), and where the last segment began.
@@ -895,7 +892,6 @@ impl Geo2 {
         // Foot sliding: a walking foot stands still while it carries weight, a dragged foot
         // slides. The contact point is the bottom of the ball; its velocity includes the
         // shank's rotation, so a foot rolling over the ground does not count as sliding.
-        let mut slide = 0.0;
         for i in 0..4 {
             self.s.foot_slide[i] = 0.0;
             if self.s.contact[i] {
@@ -904,9 +900,7 @@ impl Geo2 {
                 let v = self.world.bodies[self.shank[i]].velocity_at_point(p);
                 self.s.foot_slide[i] = (v.x as f64).hypot(v.y as f64);
             }
-            slide += 0.25 * self.s.foot_slide[i];
         }
-        self.s.slide = slide;
         self.s.twist = angle_about(rear.inverse() * front, Vector::X);
         let roll_of = |q: Rotation| (q * Vector::Y).z.clamp(-1.0, 1.0).asin() as f64;
         let pitch_of = |q: Rotation| (q * Vector::X).z.clamp(-1.0, 1.0).asin() as f64;
@@ -994,7 +988,8 @@ impl Geo2 {
             self.unloaded[i] = off + (self.unloaded[i] - off) * self.unloaded_decay;
             self.slid[i] += self.s.foot_slide[i] * self.tick_dt;
         }
-        self.slide_avg = self.s.slide + (self.slide_avg - self.s.slide) * self.unloaded_decay;
+        let slide = self.s.foot_slide.iter().sum::<f64>() / 4.0;
+        self.slide_avg = slide + (self.slide_avg - slide) * self.unloaded_decay;
         let (imb, front) = (self.s.imbalance, self.s.front_share);
         if imb.is_finite() {
             for w in &mut self.windows {
@@ -1115,12 +1110,12 @@ impl Module for Geo2 {
             out(&format!("unloaded{}", i + 1), *u);
         }
         // How much of the walking is stepping: the distance a loaded foot slid, per foot,
-        // against the distance the body went. A shuffle slides its feet about as far as it
-        // goes; a stepping gait plants them.
+        // against the length of the body's path. A shuffle slides its feet about as far as
+        // it goes; a stepping gait plants them.
         let slid = self.slid.iter().sum::<f64>() / 4.0;
         out("foot_slide", slid);
-        if self.s.pos[0].abs() > 0.05 {
-            out("slide_per_distance", slid / self.s.pos[0].abs());
+        if self.path > 0.05 {
+            out("slide_per_distance", slid / self.path);
         }
         out("max_roll_deg", self.max_roll / DEG);
         out("max_twist_deg", self.max_twist / DEG);
