@@ -183,6 +183,15 @@ impl Harness {
         self.module.report(&mut |n, x| v.push((n.to_string(), x)));
         v
     }
+
+    /// One figure of the module's run report; panics naming it if the module does not report it.
+    pub fn report_figure(&self, name: &str) -> f64 {
+        self.report()
+            .into_iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v)
+            .unwrap_or_else(|| panic!("no report figure {name}"))
+    }
 }
 
 /// A whole network compiled and built, for tests and tools: run it, and read signals, set

@@ -1235,27 +1235,19 @@ mod tests {
         }
     }
 
-    fn reported(h: &Harness, name: &str) -> f64 {
-        h.report()
-            .into_iter()
-            .find(|(k, _)| k == name)
-            .unwrap_or_else(|| panic!("no report `{name}`"))
-            .1
-    }
-
     #[test]
     fn planted_feet_do_not_slide_and_gathered_feet_do() {
         let mut h = Harness::new(&geo2(), &[], 0.004).unwrap();
         stand(&mut h);
         h.ticks(500);
-        let (still, path) = (reported(&h, "foot_slide"), reported(&h, "path"));
+        let (still, path) = (h.report_figure("foot_slide"), h.report_figure("path"));
         // Front feet back and rear feet forward: the span between them shrinks by ~4 cm while
         // all four carry weight, so they must slide over the ground.
         for (i, hip) in [(1, 10.0), (2, 10.0), (3, 30.0), (4, 30.0)] {
             h.set(&format!("hip{i}"), hip * DEG);
         }
         h.ticks(500);
-        let gathered = reported(&h, "foot_slide");
+        let gathered = h.report_figure("foot_slide");
         eprintln!("standing: slid {still} m, path {path} m; gathered: slid {gathered} m");
         assert!(still < 0.002, "a standing robot's feet slid {still} m");
         assert!(path < 0.01, "a standing robot went {path} m");
