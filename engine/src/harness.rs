@@ -186,11 +186,7 @@ impl Harness {
 
     /// One figure of the module's run report; panics naming it if the module does not report it.
     pub fn report_figure(&self, name: &str) -> f64 {
-        self.report()
-            .into_iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, v)| v)
-            .unwrap_or_else(|| panic!("no report figure {name}"))
+        figure(self.report(), name)
     }
 }
 
@@ -258,10 +254,15 @@ impl Run {
 
     /// One report figure, `module.figure`.
     pub fn report(&self, name: &str) -> f64 {
-        self.reports()
-            .into_iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, v)| v)
-            .unwrap_or_else(|| panic!("no report figure {name}"))
+        figure(self.reports(), name)
     }
+}
+
+/// The figure `name` of a report; panics naming it when it is missing (a test's typo).
+fn figure(report: Vec<(String, f64)>, name: &str) -> f64 {
+    report
+        .into_iter()
+        .find(|(n, _)| n == name)
+        .map(|(_, v)| v)
+        .unwrap_or_else(|| panic!("no report figure {name}"))
 }
