@@ -4,24 +4,24 @@ name: geo2
 rate: 250 Hz
 duration: 240 s
 doc: >
-  Lewis's GEO-II controller (seed 002 figure 1, §2–3.5) on the simulated GEO-II (`geo2`):
-  per leg hip flexor/extensor and knee flexor/extensor uCPGs (ARRs) coupled to the Tw+/Tw−
-  twist uCPGs, leg synergies, lunge/sway/twist biases from postural control, the
-  paw-extension reflex, and every adaptive module on at once from the start: twist amplitude
-  from 0, knee-flexor burst length from ε, hip–knee phase from 0.5 period. The hip swing is
-  small and fixed (5°). First the twist grows and the robot shuffles; the phase slides until
-  the front knees flex as their feet unload (~70 s), the front bursts grow to the 0.5 cap and
-  the robot speeds up from ~3 to ~7 cm/s (docs/geo2.md). The control: `--set twist_rate=0
-  --set bl_step=0 --set ph_step=0` freezes every AM. Report: robot.walk_time (first time the
-  forward speed over 10 s reached 6 cm/s, about twice the frozen shuffle), robot.distance,
-  robot.path and robot.path_speed (along the ground, the robot may turn), robot.speed (last
-  10 s), robot.slide_per_distance (how far the loaded feet slid per metre walked),
-  robot.falls; the adapted parameters in the probes.
+  Lewis's GEO-II controller (seed 002 figure 1, §2–3.5) on the simulated GEO-II (`geo2`) with
+  padded paws: per leg hip flexor/extensor and knee flexor/extensor uCPGs (ARRs) coupled to the
+  Tw+/Tw− twist uCPGs, leg synergies, lunge/sway biases from postural control (row C = 0 in
+  walking, §2.3.2), the paw-extension reflex on both flexors of a loaded leg, and every
+  adaptive module on at once from the start: twist amplitude from 0, knee-flexor burst length
+  from ε (no cap), hip–knee phase from 0.5 period. The hip swing is small and fixed (5°). The
+  robot stands while the twist grows (~60 s), then the front feet step, then the hind feet,
+  and by ~150 s it trots: diagonals together, left and right alternating (docs/geo2.md). The
+  control: `--set twist_rate=0 --set bl_step=0 --set ph_step=0` freezes every AM: no foot is
+  ever unloaded and the robot stands. Report: robot.walk_time (first time the forward speed
+  over 10 s reached 2 cm/s), robot.distance, robot.path, robot.speed (last 10 s), the footfall
+  (robot.step_rate<i>, robot.unloaded<i>, robot.diagonal_lag_13/_24, robot.lateral_lag_front/
+  _rear), robot.slide_per_distance, robot.falls; the adapted parameters in the probes.
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
   hip_swing: 5 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
-  bl_max: 0.5          # a diagonal pair's flexion ends before the other pair's begins
+  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.40–0.46)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
   bl_step: 0.02        # β of the burst-length AM; 0 freezes BL at ε
   ph_step: 2 deg       # β of the hip–knee phase AM; 0 freezes Ph at 0.5 period
@@ -40,7 +40,8 @@ figures:
       - ylabel: hip–knee phase Ph (rad)
         signals: [leg1.phase.phase, leg2.phase.phase, leg3.phase.phase, leg4.phase.phase]
 modules:
-  robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 6 cm/s } }
+  # The paw's pad (docs/geo2.md): a rubber pad under the foot's force sensor.
+  robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 2 cm/s, paw_stiffness: 750 N/m, paw_damping: 40 N*s/m, paw_travel: 10 mm } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }
   tw_neg: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg, initial_phase: 180 deg } }
   tw_neg_x: { kind: gain, params: { k: -1 } }
@@ -48,11 +49,11 @@ modules:
   twist: { kind: twist_am, params: { model_time: 100 ms, threshold: 0.5, foot_a: 2, foot_b: 3, vest_a: 0.015, vest_b: 250, gain: $twist_rate } }
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
-  twist_gate: { kind: constant, params: { value: 1 } }   # row C on in walking too (the paper: C = 0); docs/geo2.md
-  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  twist_gate: { kind: constant, params: { value: 0 } }   # "During walking, C=0" (§2.3.2)
+  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
   burst_length: { kind: window_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: window_probe, params: { window: 10 s } }
   twist_amplitude: { kind: window_probe, params: { window: 10 s } }

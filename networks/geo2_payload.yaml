@@ -6,13 +6,13 @@ duration: 600 s
 doc: >
   seed 002 §3.6: the walking experiment of geo2.yaml repeated with a 360 g weight on the front
   of the robot (about 25 % of its 1.25 kg), on from the start. Same report as geo2.yaml. The
-  robot shuffles for ~6 minutes with the twist held down by the roll; then the phase slides,
-  all four knee bursts grow to the cap and it steps, slower than it shuffled (docs/geo2.md).
+  same stages as without it, a trot with the diagonals 0.13–0.14 of a cycle apart, slower
+  (11 m in 600 s); the frozen network stands (docs/geo2.md).
 include: [lib/geo2_leg.yaml]
 params:
   f: 1 Hz
   hip_swing: 5 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
-  bl_max: 0.5          # a diagonal pair's flexion ends before the other pair's begins
+  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.40–0.46)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
   bl_step: 0.02        # β of the burst-length AM; 0 freezes BL at ε
   ph_step: 2 deg       # β of the hip–knee phase AM; 0 freezes Ph at 0.5 period
@@ -31,7 +31,8 @@ figures:
       - ylabel: hip–knee phase Ph (rad)
         signals: [leg1.phase.phase, leg2.phase.phase, leg3.phase.phase, leg4.phase.phase]
 modules:
-  robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 6 cm/s } }
+  # The paw's pad (docs/geo2.md): a rubber pad under the foot's force sensor.
+  robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 2 cm/s, paw_stiffness: 750 N/m, paw_damping: 40 N*s/m, paw_travel: 10 mm } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }
   tw_neg: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg, initial_phase: 180 deg } }
   tw_neg_x: { kind: gain, params: { k: -1 } }
@@ -39,12 +40,12 @@ modules:
   twist: { kind: twist_am, params: { model_time: 100 ms, threshold: 0.5, foot_a: 2, foot_b: 3, vest_a: 0.015, vest_b: 250, gain: $twist_rate } }
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
-  twist_gate: { kind: constant, params: { value: 1 } }   # row C on in walking too (the paper: C = 0); docs/geo2.md
+  twist_gate: { kind: constant, params: { value: 0 } }   # "During walking, C=0" (§2.3.2)
   payload: { kind: constant, params: { value: 0.36 } }
-  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
   burst_length: { kind: window_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: window_probe, params: { window: 10 s } }
   twist_amplitude: { kind: window_probe, params: { window: 10 s } }

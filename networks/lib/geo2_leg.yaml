@@ -12,7 +12,8 @@ templates:
       `ke` runs half a period behind `kf`. Ψ outputs become motor commands x = A·y·(1 − I);
       rotate = x_HF − x_HE, flex = x_KF − x_KE + stance − sway, and the leg synergy (eq 4)
       makes hip = ½·flex + rotate + lunge, knee = flex. The paw-extension reflex inhibits the
-      knee flexor while the foot is loaded; the burst-length AM adapts `kf.burst_length`.
+      knee flexor while the foot is loaded (with `hip_paw: 1` the hip flexor too: "if the leg is
+      bearing weight, flexion in that leg is inhibited", §2.3.1); the burst-length AM adapts `kf.burst_length`.
       Inputs from the enclosing file: `paw.foot`, `burst.foot`, `phase.foot` (the foot
       pressure), `syn.hip_bias` (lunge b_i), `sway.u` (the body-bias sway of this leg).
       Outputs: `syn.hip`, `syn.knee` to the plant. A rate of 0 freezes an AM at its initial
@@ -26,6 +27,7 @@ templates:
       stance: 40 deg            # standing knee flexion (the hip gets half of it)
       softness: 0.15            # trapezoid ramps, fraction of the period
       paw_th: 1.0               # paw-extension threshold τ_i (N)
+      hip_paw: 0                # 1: the paw reflex inhibits the hip flexor too (docs/geo2.md)
       bl0: 0.01                 # BL(0) = ε
       bl_step: 0.02             # β of the burst-length AM: ΔBL per burst
       bl_max: 0.6               # longest flexion burst: the leg stands at least ~half the cycle (docs/geo2.md)
@@ -46,6 +48,7 @@ templates:
       flex: { kind: sum, params: { bias: $stance / 1 rad } }
       sway: { kind: gain, params: { k: -1 } }
       syn: { kind: leg_synergy, params: { hip_per_flex: 0.5, hip_per_rotate: 1 } }
+      hip_inhibit: { kind: gain, params: { k: $hip_paw } }
       paw: { kind: paw_extension, params: { threshold: $paw_th } }
       burst: { kind: burst_length_am, params: { threshold: $bl_th, rate_weight: $bl_td, step: $bl_step, initial: $bl0, maximum: $bl_max, model_delay: $fm_delay } }
       phase: { kind: phase_am, params: { threshold: $ph_th, step: $ph_step, initial: $ph0, model_delay: $fm_delay } }
@@ -63,6 +66,8 @@ templates:
       - flex.y -> syn.flex
       - rotate.y -> syn.rotate
       - paw.inhibit -> kf.inhibit
+      - paw.inhibit -> hip_inhibit.u
+      - hip_inhibit.y -> hf.inhibit
       - kf.y -> burst.x
       - burst.burst_length -> kf.burst_length
       - kf.y -> phase.x

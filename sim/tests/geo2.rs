@@ -139,64 +139,90 @@ fn twist_amplitude_grows_until_the_feet_unload_then_settles() {
 
 #[test]
 fn the_full_network_moves_forward_and_is_deterministic() {
+    // The robot stands for the first minute while the twist grows, then the legs step.
     let mut a = net("geo2.yaml", &[]);
-    a.run(60.0);
+    a.run(120.0);
     let d = a.report("robot.distance");
-    println!("distance after 60 s: {d} m");
-    assert!(d > 0.5, "moved {d} m");
+    println!("distance after 120 s: {d} m");
+    assert!(d > 0.8, "moved {d} m");
     assert_eq!(a.report("robot.falls"), 0.0);
     let mut b = net("geo2.yaml", &[]);
-    b.run(60.0);
+    b.run(120.0);
     assert_eq!(d.to_bits(), b.report("robot.distance").to_bits());
 }
 
 /// The control of the walking experiment: every adaptive module frozen at its initial value
-/// (A± = 0, BL = ε, Ph = 0.5 period). The hips still swing, so the robot shuffles.
+/// (A± = 0, BL = ε, Ph = 0.5 period). No foot is ever unloaded, so the paw reflex holds every
+/// leg's flexion and the robot stands.
 const FROZEN: [(&str, &str); 3] = [("twist_rate", "0"), ("bl_step", "0"), ("ph_step", "0")];
 
+/// The footfall of a diagonal trot, measured by the plant over its last `walk_window`: every
+/// foot steps once a cycle without bouncing and is off the ground `unloaded` of the time, the
+/// diagonals (1–3, 2–4) lift off within `diagonal` of a cycle, left and right alternate.
+fn assert_trot(r: &Run, unloaded: f64, diagonal: f64) {
+    for i in 1..=4 {
+        let off = r.report(&format!("robot.unloaded{i}"));
+        let steps = r.report(&format!("robot.step_rate{i}"));
+        let bounces = r.report(&format!("robot.bounce_rate{i}"));
+        assert!(off >= unloaded, "foot {i} off the ground {off}");
+        assert!((0.9..1.1).contains(&steps), "foot {i}: {steps} steps/s");
+        assert!(bounces < 0.05, "foot {i}: {bounces} bounces/s");
+    }
+    for lag in ["diagonal_lag_13", "diagonal_lag_24"] {
+        let v = r.report(&format!("robot.{lag}"));
+        assert!(v.abs() < diagonal, "{lag} {v}");
+    }
+    for lag in ["lateral_lag_front", "lateral_lag_rear"] {
+        let v = r.report(&format!("robot.{lag}"));
+        assert!(v.abs() > 0.45, "{lag} {v}: left and right do not alternate");
+    }
+}
+
+/// Every leg's knee-flexor burst length, from the probes.
+fn burst_lengths(r: &Run) -> Vec<f64> {
+    (1..=4)
+        .map(|i| r.signal(&format!("leg{i}.burst.burst_length")))
+        .collect()
+}
+
 #[test]
-fn walking_emerges_with_the_adaptive_modules_and_lasts_ten_minutes() {
+fn a_diagonal_trot_emerges_from_the_adaptive_modules_and_lasts_ten_minutes() {
     let mut frozen = net("geo2.yaml", &FROZEN);
-    frozen.run(60.0);
-    let x = frozen.report("robot.path");
-    frozen.run(60.0);
-    let shuffle = frozen.report("robot.path") - x;
-    let shuffle_slide = frozen.report("robot.slide_per_distance");
+    frozen.run(120.0);
+    let stand = frozen.report("robot.path");
+    assert!(stand < 0.1, "the frozen network moved {stand} m");
 
     let mut r = net("geo2.yaml", &[]);
     r.run(300.0);
     let half = r.report("robot.path");
-    r.run(240.0);
-    let x = r.report("robot.path");
-    r.run(60.0);
+    assert_trot(&r, 0.18, 0.15);
+    r.run(300.0);
     let end = r.report("robot.path");
-    let walk = end - x;
+    let bl = burst_lengths(&r);
     let slide = r.report("robot.slide_per_distance");
-    println!(
-        "frozen: {shuffle:.2} m per minute, slide {shuffle_slide:.2} m/m; adaptive: {walk:.2} m \
-         in the 10th minute, {half:.1} m at 300 s, {end:.1} m at 600 s, slide {slide:.2} m/m"
-    );
+    println!("frozen {stand:.3} m; adaptive {half:.1} m at 300 s, {end:.1} m at 600 s, BL {bl:?}, slide {slide:.2} m/m");
+    assert_trot(&r, 0.2, 0.15);
     assert_eq!(r.report("robot.falls"), 0.0);
-    assert!(walk > 1.6 * shuffle, "{walk} m against {shuffle} m frozen");
-    assert!(
-        slide < 0.75 * shuffle_slide,
-        "feet slide {slide} m per m walked, frozen {shuffle_slide}"
-    );
-    // Without a cap on burst length (geo2_leg.yaml `bl_max`) the bursts crept up to the whole
-    // period after ~5 minutes and the robot sank onto its belly.
-    assert!(end - half > 12.0, "stalled: {half} -> {end}");
+    assert!(end - half > 8.0, "stalled: {half} -> {end}");
+    // No cap on the bursts (`bl_max` 1): the burst-length AM settles them.
+    assert!(bl.iter().all(|&b| (0.3..0.6).contains(&b)), "BL {bl:?}");
 }
 
 #[test]
-fn with_the_payload_the_robot_keeps_walking_and_steps() {
+fn with_the_payload_the_adaptive_network_trots_where_the_frozen_one_stands() {
+    let mut frozen = net("geo2_payload.yaml", &FROZEN);
+    frozen.run(120.0);
+    let stand = frozen.report("robot.path");
     let mut r = net("geo2_payload.yaml", &[]);
     r.run(600.0);
     let path = r.report("robot.path");
-    let bl: Vec<f64> = (1..=4)
-        .map(|i| r.signal(&format!("leg{i}.burst.burst_length")))
-        .collect();
-    println!("payload: {path:.2} m of path in 600 s, BL {bl:?}");
+    let bl = burst_lengths(&r);
+    println!(
+        "payload: frozen {stand:.3} m in 120 s; adaptive {path:.2} m of path in 600 s, BL {bl:?}"
+    );
+    assert!(stand < 0.1, "the frozen network moved {stand} m");
     assert_eq!(r.report("robot.falls"), 0.0);
     assert!(path > 8.0, "{path} m");
-    assert!(bl.iter().all(|&b| b > 0.3), "the knees do not step: {bl:?}");
+    assert!(bl.iter().all(|&b| (0.3..0.6).contains(&b)), "BL {bl:?}");
+    assert_trot(&r, 0.15, 0.2);
 }

@@ -8,7 +8,8 @@ use spinet_engine::state::{StateField, StateReader, StateWriter};
 
 /// Body dimensions, masses and the starting pose, from the kind's parameters.
 pub struct Geometry {
-    pub half_mass: f64,
+    /// Rear half, front half.
+    pub half_mass: [f64; 2],
     pub thigh_mass: f64,
     pub shank_mass: f64,
     pub half_len: f64,
@@ -18,9 +19,25 @@ pub struct Geometry {
     pub thigh_len: f64,
     pub shank_len: f64,
     pub foot_r: f64,
+    /// The paw pad: a foot body on a spring–damper along the shank (stiffness 0: the ball is
+    /// part of the shank).
+    pub paw: Paw,
     pub friction: f64,
     pub hip0: f64,
     pub knee0: f64,
+}
+
+/// The paw's pad between the shank and the ball foot (seed 002: a force sensor in each foot).
+#[derive(Clone, Copy, Default)]
+pub struct Paw {
+    /// N/m; 0 = no pad, the ball is rigid on the shank.
+    pub k: f64,
+    /// N·s/m.
+    pub c: f64,
+    /// Mass of the ball foot below the pad (kg), part of the shank mass.
+    pub mass: f64,
+    /// How far the pad compresses before it bottoms out (m).
+    pub travel: f64,
 }
 
 /// A position servo as a rapier motor: stiffness and damping.
@@ -38,6 +55,8 @@ pub struct Body {
     pub half: [RigidBodyHandle; 2],
     pub thigh: [RigidBodyHandle; 4],
     pub shank: [RigidBodyHandle; 4],
+    /// The body that carries each foot collider: the paw below its pad, or the shank.
+    pub foot_body: [RigidBodyHandle; 4],
     pub hip_j: [ImpulseJointHandle; 4],
     pub knee_j: [ImpulseJointHandle; 4],
     pub spine_j: ImpulseJointHandle,
@@ -61,6 +80,7 @@ impl Default for Body {
             half: Default::default(),
             thigh: Default::default(),
             shank: Default::default(),
+            foot_body: Default::default(),
             hip_j: [ImpulseJointHandle::invalid(); 4],
             knee_j: [ImpulseJointHandle::invalid(); 4],
             spine_j: ImpulseJointHandle::invalid(),
@@ -117,6 +137,14 @@ impl Body {
             // a standing robot does not creep on its feet under the servos' internal stresses.
             p.friction_model = FrictionModel::Coulomb;
             p.friction_in_bias_pass = true;
+            // A padded ball is a 5 g body of its own, and rapier's contact softness acts like
+            // a spring scaled by the body's mass: at the default 60 Hz it would add ~700 N/m in
+            // series with the pad (3 mm of extra sinking under 3 N). At 300 Hz the contact
+            // gives ~0.1 mm and the pad is the foot's compliance (unit test
+            // `the_paw_pad_carries_the_weight_and_gives_under_it`).
+            if g.paw.k > 0.0 {
+                p.static_contact_softness.natural_frequency = 300.0;
+            }
         }
         let robot =
             InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
@@ -155,7 +183,7 @@ impl Body {
                     (g.width / 2.0) as Real,
                     (g.body_h / 2.0) as Real,
                 )
-                .mass(g.half_mass as Real)
+                .mass(g.half_mass[k] as Real)
                 .friction(g.friction as Real)
                 .collision_groups(robot),
                 Some(body),
@@ -182,6 +210,7 @@ impl Body {
         let mut thigh = [RigidBodyHandle::invalid(); 4];
         let mut shank = [RigidBodyHandle::invalid(); 4];
         let mut feet = [ground; 4];
+        let mut foot_body = [RigidBodyHandle::invalid(); 4];
         let mut hip_j = [ImpulseJointHandle::invalid(); 4];
         let mut knee_j = [ImpulseJointHandle::invalid(); 4];
         for (i, &(front, side)) in LEGS.iter().enumerate() {
@@ -218,22 +247,46 @@ impl Body {
                     .rotation(shank_rot.to_scaled_axis())
                     .can_sleep(false),
             );
+            let pad = g.paw.k > 0.0;
+            let shank_mass = if pad {
+                g.shank_mass - g.paw.mass
+            } else {
+                g.shank_mass
+            };
             world.insert_collider(
                 ColliderBuilder::capsule_z(((l2 - g.foot_r) / 2.0) as Real, 0.005)
                     .translation(v3(0.0, 0.0, -(l2 - g.foot_r) / 2.0))
-                    .mass(g.shank_mass as Real)
+                    .mass(shank_mass as Real)
                     .collision_groups(robot),
                 Some(s),
             );
-            feet[i] = world.insert_collider(
-                ColliderBuilder::ball(g.foot_r as Real)
-                    .translation(v3(0.0, 0.0, -l2))
-                    .density(0.0)
-                    .friction(g.friction as Real)
-                    .restitution(0.0)
-                    .collision_groups(robot),
-                Some(s),
-            );
+            let ball = ColliderBuilder::ball(g.foot_r as Real)
+                .friction(g.friction as Real)
+                .restitution(0.0)
+                .collision_groups(robot);
+            foot_body[i] = s;
+            feet[i] = if pad {
+                // The ball on a pad: a prismatic joint along the shank whose motor is the
+                // pad's spring and damper; it can only compress (towards the knee).
+                let p = world.insert_body(
+                    RigidBodyBuilder::dynamic()
+                        .translation(knee + shank_rot * v3(0.0, 0.0, -l2))
+                        .rotation(shank_rot.to_scaled_axis())
+                        .can_sleep(false),
+                );
+                let pad_j = PrismaticJointBuilder::new(Vector::Z)
+                    .local_anchor1(v3(0.0, 0.0, -l2))
+                    .local_anchor2(v3(0.0, 0.0, 0.0))
+                    .motor_model(MotorModel::ForceBased)
+                    .motor_position(0.0, g.paw.k as Real, g.paw.c as Real)
+                    .limits([0.0, g.paw.travel as Real])
+                    .build();
+                world.insert_impulse_joint(s, p, pad_j);
+                foot_body[i] = p;
+                world.insert_collider(ball.mass(g.paw.mass as Real), Some(p))
+            } else {
+                world.insert_collider(ball.translation(v3(0.0, 0.0, -l2)).density(0.0), Some(s))
+            };
             let hip = RevoluteJointBuilder::new(hip_axis)
                 .local_anchor1(v3(hx_local, hy, 0.0))
                 .local_anchor2(v3(0.0, 0.0, 0.0))
@@ -254,12 +307,13 @@ impl Body {
             thigh[i] = t;
             shank[i] = s;
         }
-        let total = 2.0 * g.half_mass + 4.0 * (g.thigh_mass + g.shank_mass);
+        let total = g.half_mass[0] + g.half_mass[1] + 4.0 * (g.thigh_mass + g.shank_mass);
         Body {
             world,
             half,
             thigh,
             shank,
+            foot_body,
             hip_j,
             knee_j,
             spine_j,

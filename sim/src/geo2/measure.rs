@@ -39,6 +39,9 @@ pub(super) struct Sensed {
     /// Horizontal speed of each foot's contact point while loaded (m/s), 0 when lifted.
     #[state]
     pub(super) foot_slide: [f64; 4],
+    /// The part of `foot_slide` across the body's heading (m/s, unsigned).
+    #[state]
+    pub(super) foot_slide_lat: [f64; 4],
 }
 
 /// Mean imbalance and front share over one report window.
@@ -90,6 +93,9 @@ pub(super) struct Track {
     /// Per foot: distance its contact point slid over the ground while loaded (m).
     #[state]
     pub(super) slid: [f64; 4],
+    /// The part of `slid` across the heading (m).
+    #[state]
+    pub(super) slid_lat: [f64; 4],
     /// Mean sliding speed of the four feet, exponential average over `walk_window`.
     #[state]
     pub(super) slide_avg: f64,
@@ -99,6 +105,81 @@ pub(super) struct Track {
     pub(super) path: f64,
     #[state]
     pub(super) path_from: [f64; 2],
+    #[state]
+    pub(super) steps: Steps,
+}
+
+/// A foot off the ground at least this long took a step; a shorter flight is a bounce.
+pub(super) const MIN_SWING: f64 = 0.06;
+
+/// The footfall pattern: each foot's steps and bounces, and when in foot 1's cycle each foot
+/// lifts off (the gait's phase relations).
+#[derive(Clone, Copy, Default, StateField)]
+pub(super) struct Steps {
+    /// When each foot last left the ground (s; NaN before its first lift-off).
+    #[state]
+    pub(super) lifted_at: [f64; 4],
+    /// Steps and bounces per second, exponential averages over `walk_window`.
+    #[state]
+    pub(super) step_rate: [f64; 4],
+    #[state]
+    pub(super) bounce_rate: [f64; 4],
+    /// Foot 1's last step's lift-off (s; NaN before the first) and the time since the one
+    /// before (its cycle; 0 before the second).
+    #[state]
+    pub(super) ref_lift: f64,
+    #[state]
+    pub(super) cycle: f64,
+    /// Per foot: mean unit vector of its lift-off phase in foot 1's cycle (cos, sin),
+    /// exponential average over `walk_window`.
+    #[state]
+    pub(super) phase: [[f64; 2]; 4],
+}
+
+impl Steps {
+    /// A foot landed at `now` after lifting at `lifted_at`; `decay` is the per-tick decay of
+    /// the rates, `window` their time constant.
+    pub(super) fn landed(&mut self, i: usize, now: f64, window: f64) {
+        let lift = self.lifted_at[i];
+        if lift.is_nan() {
+            return; // the first touchdown of the run
+        }
+        if now - lift < MIN_SWING {
+            self.bounce_rate[i] += 1.0 / window;
+            return;
+        }
+        self.step_rate[i] += 1.0 / window;
+        if i == 0 {
+            if !self.ref_lift.is_nan() {
+                self.cycle = lift - self.ref_lift;
+            }
+            self.ref_lift = lift;
+        }
+        if self.cycle > 0.0 {
+            let phi = 2.0 * PI * (lift - self.ref_lift) / self.cycle;
+            let a = 1.0 - (-self.cycle / window).exp();
+            let p = &mut self.phase[i];
+            p[0] += a * (phi.cos() - p[0]);
+            p[1] += a * (phi.sin() - p[1]);
+        }
+    }
+
+    /// Foot `i`'s mean lift-off phase in foot 1's cycle, in (−½, ½] of a cycle, and how
+    /// regular it is (1 = always the same phase, 0 = none).
+    pub(super) fn lift_phase(&self, i: usize) -> (f64, f64) {
+        let [c, s] = self.phase[i];
+        (s.atan2(c) / (2.0 * PI), c.hypot(s))
+    }
+}
+
+/// A phase difference in cycles, wrapped to (−½, ½].
+pub(super) fn wrap_cycle(d: f64) -> f64 {
+    let w = d - d.round();
+    if w <= -0.5 {
+        w + 1.0
+    } else {
+        w
+    }
 }
 
 /// Angle of the rotation `q` about the unit axis `a` (twist part), in (−π, π].
@@ -133,18 +214,6 @@ impl Geo2 {
             let on = self.s.contact[i];
             self.s.contact[i] = f > if on { 0.5 } else { 1.0 } * self.contact_force;
         }
-        // Foot sliding: a walking foot stands still while it carries weight, a dragged foot
-        // slides. The contact point is the bottom of the ball; its velocity includes the
-        // shank's rotation, so a foot rolling over the ground does not count as sliding.
-        for i in 0..4 {
-            self.s.foot_slide[i] = 0.0;
-            if self.s.contact[i] {
-                let p = self.body.world.colliders[self.body.feet[i]].translation()
-                    - Vector::Z * self.body.foot_r as Real;
-                let v = self.body.world.bodies[self.body.shank[i]].velocity_at_point(p);
-                self.s.foot_slide[i] = (v.x as f64).hypot(v.y as f64);
-            }
-        }
         self.s.twist = angle_about(rear.inverse() * front, Vector::X);
         let roll_of = |q: Rotation| (q * Vector::Y).z.clamp(-1.0, 1.0).asin() as f64;
         let pitch_of = |q: Rotation| (q * Vector::X).z.clamp(-1.0, 1.0).asin() as f64;
@@ -164,6 +233,21 @@ impl Geo2 {
         self.s.vx = 0.5 * (br.linvel().x + bf.linvel().x) as f64;
         let axis = bf.translation() - br.translation();
         self.s.heading = (axis.y as f64).atan2(axis.x as f64);
+        // Foot sliding: a walking foot stands still while it carries weight, a dragged foot
+        // slides. The contact point is the bottom of the ball; its velocity includes the
+        // shank's rotation, so a foot rolling over the ground does not count as sliding.
+        for i in 0..4 {
+            self.s.foot_slide[i] = 0.0;
+            self.s.foot_slide_lat[i] = 0.0;
+            if self.s.contact[i] {
+                let p = self.body.world.colliders[self.body.feet[i]].translation()
+                    - Vector::Z * self.body.foot_r as Real;
+                let v = self.body.world.bodies[self.body.foot_body[i]].velocity_at_point(p);
+                self.s.foot_slide[i] = (v.x as f64).hypot(v.y as f64);
+                let h = self.s.heading;
+                self.s.foot_slide_lat[i] = (v.y as f64 * h.cos() - v.x as f64 * h.sin()).abs();
+            }
+        }
         let total: f64 = force.iter().sum();
         if total > 0.25 * self.body.weight {
             let mean = total / 4.0;
@@ -215,10 +299,21 @@ impl Geo2 {
             }
             t.ring_pos = oldest;
         }
+        let window = self.walk_window;
         for i in 0..4 {
+            let st = &mut t.steps;
+            st.step_rate[i] *= self.unloaded_decay;
+            st.bounce_rate[i] *= self.unloaded_decay;
+            match (self.was_contact[i], self.s.contact[i]) {
+                (true, false) => st.lifted_at[i] = self.time,
+                (false, true) => st.landed(i, self.time, window),
+                _ => {}
+            }
+            self.was_contact[i] = self.s.contact[i];
             let off = if self.s.contact[i] { 0.0 } else { 1.0 };
             t.unloaded[i] = off + (t.unloaded[i] - off) * self.unloaded_decay;
             t.slid[i] += self.s.foot_slide[i] * self.tick_dt;
+            t.slid_lat[i] += self.s.foot_slide_lat[i] * self.tick_dt;
         }
         let slide = self.s.foot_slide.iter().sum::<f64>() / 4.0;
         t.slide_avg = slide + (t.slide_avg - slide) * self.unloaded_decay;

@@ -24,9 +24,10 @@
 //! Bodies are f32 (rapier3d); signals are f64. Deterministic: single-threaded rapier, fixed order.
 
 mod body;
+mod figures;
 mod measure;
 
-pub use body::{Body, Geometry, Servo};
+pub use body::{Body, Geometry, Paw, Servo};
 use measure::{Sensed, Track, Window};
 
 use rapier3d::prelude::{JointAxis, Real};
@@ -39,6 +40,8 @@ const KGF_CM: f64 = 0.098_066_5;
 
 const STIFFNESS: Dim = Dim([2, 1, -2, 0, 0]); // N·m/rad
 const DAMPING: Dim = Dim([2, 1, -1, 0, 0]); // N·m·s/rad
+const PAD_STIFFNESS: Dim = Dim([0, 1, -2, 0, 0]); // N/m
+const PAD_DAMPING: Dim = Dim([0, 1, -1, 0, 0]); // N·s/m
 const GRAVITY: Dim = Dim([1, 0, -2, 0, 0]);
 
 /// Per leg: front (true) or rear half, and the side (+1 left, −1 right).
@@ -73,7 +76,7 @@ use servo::{SPINE_DAMPING, SPINE_STALL, SPINE_STIFFNESS, STALL};
 /// displacement, time until walking, falls, how far the loaded feet slid, foot-force
 /// imbalance in the `windows`.
 #[derive(Kind)]
-#[kind(name = "geo2", family = "sim", role = plant, stateful)]
+#[kind(name = "geo2", family = "sim", role = plant, stateful, figures = figures::draw)]
 pub struct Geo2 {
     /// hip servo command `{}` (+ = foot forward)
     #[input(dim = Dim::ANGLE, names = ["hip1", "hip2", "hip3", "hip4"])]
@@ -158,9 +161,12 @@ pub struct Geo2 {
     /// rapier solver iterations per physics step
     #[param(default = 4, ge = 1.0, le = 100.0)]
     solver_iterations: usize,
-    /// mass of each body half with its two hip servos and electronics
+    /// mass of the front body half with its two hip servos and what it carries
     #[param(dim = Dim::MASS, default = 0.40, gt = 0.0)]
-    half_mass: f64,
+    front_mass: f64,
+    /// mass of the rear body half with its two hip servos and what it carries
+    #[param(dim = Dim::MASS, default = 0.40, gt = 0.0)]
+    rear_mass: f64,
     /// thigh mass with the knee servo
     #[param(dim = Dim::MASS, default = 0.08, gt = 0.0)]
     thigh_mass: f64,
@@ -188,6 +194,19 @@ pub struct Geo2 {
     /// ball foot radius
     #[param(dim = Dim::LENGTH, default = 0.008, gt = 0.0)]
     foot_radius: f64,
+    /// stiffness of the paw's pad between shank and ball foot; 0 = no pad (the ball is rigid
+    /// on the shank)
+    #[param(dim = PAD_STIFFNESS, default = 0.0, ge = 0.0)]
+    paw_stiffness: f64,
+    /// damping of the paw's pad
+    #[param(dim = PAD_DAMPING, default = 0.0, ge = 0.0)]
+    paw_damping: f64,
+    /// mass of the ball foot below the pad (part of `shank_mass`)
+    #[param(dim = Dim::MASS, default = 0.005, gt = 0.0)]
+    paw_mass: f64,
+    /// how far the pad compresses before it bottoms out
+    #[param(dim = Dim::LENGTH, default = 0.005, gt = 0.0)]
+    paw_travel: f64,
     /// foot–ground friction coefficient
     #[param(default = 0.8, ge = 0.0)]
     friction: f64,
@@ -257,6 +276,9 @@ pub struct Geo2 {
     track: Track,
     #[state]
     time: f64,
+    /// Each foot's contact at the previous tick (lift-offs and touchdowns).
+    #[state]
+    was_contact: [bool; 4],
 }
 
 /// SplitMix64, for the seeded trims.
@@ -272,7 +294,7 @@ fn splitmix(state: &mut u64) -> f64 {
 impl Module for Geo2 {
     fn init(&mut self, b: &Build) -> Result<(), BuildError> {
         let g = Geometry {
-            half_mass: self.half_mass,
+            half_mass: [self.rear_mass, self.front_mass],
             thigh_mass: self.thigh_mass,
             shank_mass: self.shank_mass,
             half_len: self.half_length,
@@ -282,10 +304,19 @@ impl Module for Geo2 {
             thigh_len: self.thigh_length,
             shank_len: self.shank_length,
             foot_r: self.foot_radius,
+            paw: Paw {
+                k: self.paw_stiffness,
+                c: self.paw_damping,
+                mass: self.paw_mass,
+                travel: self.paw_travel,
+            },
             friction: self.friction,
             hip0: self.initial_hip,
             knee0: self.initial_knee,
         };
+        if g.paw.k > 0.0 && g.paw.mass >= g.shank_mass {
+            return Err(b.param_error("paw_mass", "`paw_mass` must be less than `shank_mass`"));
+        }
         if g.hip_off > g.half_len {
             return Err(b.param_error("hip_offset", "`hip_offset` must not exceed `half_length`"));
         }
@@ -333,6 +364,11 @@ impl Module for Geo2 {
             ring: vec![0.0; samples + 1],
             windows,
             fall_time: f64::NAN,
+            steps: measure::Steps {
+                lifted_at: [f64::NAN; 4],
+                ref_lift: f64::NAN,
+                ..Default::default()
+            },
             ..Track::default()
         };
         self.sense(&[0.0; 4]);
@@ -467,9 +503,31 @@ impl Module for Geo2 {
         // against the length of the body's path. A shuffle slides its feet about as far as
         // it goes; a stepping gait plants them.
         let slid = t.slid.iter().sum::<f64>() / 4.0;
+        let slid_lat = t.slid_lat.iter().sum::<f64>() / 4.0;
         out("foot_slide", slid);
+        out("foot_slide_lateral", slid_lat);
         if t.path > 0.05 {
             out("slide_per_distance", slid / t.path);
+            out("lateral_slide_per_distance", slid_lat / t.path);
+        }
+        // The footfall pattern over the last `walk_window`: when each foot lifts off in foot
+        // 1's cycle. A trot: 1–3 and 2–4 together (lag 0), left and right half a cycle apart.
+        let st = &t.steps;
+        for i in 0..4 {
+            out(&format!("step_rate{}", i + 1), st.step_rate[i]);
+            out(&format!("bounce_rate{}", i + 1), st.bounce_rate[i]);
+        }
+        if st.cycle > 0.0 {
+            out("cycle_time", st.cycle);
+            let p: Vec<(f64, f64)> = (0..4).map(|i| st.lift_phase(i)).collect();
+            for (i, (phase, sync)) in p.iter().enumerate().skip(1) {
+                out(&format!("lift_phase{}", i + 1), *phase);
+                out(&format!("lift_sync{}", i + 1), *sync);
+            }
+            out("diagonal_lag_13", p[2].0);
+            out("diagonal_lag_24", measure::wrap_cycle(p[3].0 - p[1].0));
+            out("lateral_lag_front", p[1].0);
+            out("lateral_lag_rear", measure::wrap_cycle(p[2].0 - p[3].0));
         }
         out("max_roll_deg", t.max_roll / DEG);
         out("max_twist_deg", t.max_twist / DEG);

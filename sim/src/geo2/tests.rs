@@ -150,3 +150,65 @@ fn the_axes_move_weight_the_documented_way() {
     eprintln!("sway {f:?}");
     assert!(f[0] + f[3] < f[1] + f[2] - 0.2, "{f:?}");
 }
+
+#[test]
+fn the_paw_pad_carries_the_weight_and_gives_under_it() {
+    use ParamValue::Number;
+    let settle = |k: f64| {
+        let params = [
+            ("paw_stiffness", Number(k)),
+            ("paw_damping", Number(40.0)),
+            ("paw_travel", Number(0.01)),
+        ];
+        let mut h = Harness::new(&Geo2::decl(), &params, 0.004).unwrap();
+        stand(&mut h);
+        h.ticks(250);
+        let f = forces(&mut h, 1.0);
+        (f.iter().sum::<f64>(), h.get("height"))
+    };
+    let (soft_f, soft_h) = settle(750.0);
+    let (stiff_f, stiff_h) = settle(3000.0);
+    eprintln!("750 N/m: {soft_f} N at {soft_h} m; 3000 N/m: {stiff_f} N at {stiff_h} m");
+    // The foot sensor below the pad reads the whole weight (1.24 kg: 12.2 N).
+    for f in [soft_f, stiff_f] {
+        assert!((f - 12.16).abs() < 0.5, "{f} N");
+    }
+    // ~3 N per foot: 4 mm on 750 N/m, 1 mm on 3000 N/m; the body sits 3 mm lower.
+    let sink = stiff_h - soft_h;
+    assert!(sink > 0.0025 && sink < 0.0035, "sank {sink} m");
+    // Too heavy a foot for its shank is refused.
+    let heavy = [("paw_stiffness", Number(750.0)), ("paw_mass", Number(0.05))];
+    assert!(Harness::new(&Geo2::decl(), &heavy, 0.004).is_err());
+}
+
+#[test]
+fn lift_off_phases_are_measured_in_foot_1s_cycle() {
+    use measure::{wrap_cycle, Steps};
+    let mut s = Steps {
+        lifted_at: [f64::NAN; 4],
+        ref_lift: f64::NAN,
+        ..Steps::default()
+    };
+    // A trot at 1 Hz: 1 and 3 lift together, 2 and 4 half a cycle later; 0.3 s swings;
+    // foot 3 lifts 0.1 s after foot 1, and every foot bounces once after landing.
+    let lift = [0.0, 0.5, 0.1, 0.5];
+    for k in 0..100 {
+        let t0 = k as f64;
+        for (i, l) in lift.iter().enumerate() {
+            s.lifted_at[i] = t0 + l;
+            s.landed(i, t0 + l + 0.3, 10.0);
+            s.lifted_at[i] = t0 + l + 0.35;
+            s.landed(i, t0 + l + 0.37, 10.0);
+        }
+    }
+    let p: Vec<f64> = (0..4).map(|i| s.lift_phase(i).0).collect();
+    assert!((p[2] - 0.1).abs() < 1e-9, "{p:?}");
+    assert!((wrap_cycle(p[3] - p[1])).abs() < 1e-9, "{p:?}");
+    assert!((p[1].abs() - 0.5).abs() < 1e-9, "{p:?}");
+    assert!((s.cycle - 1.0).abs() < 1e-9);
+    assert!(s.lift_phase(2).1 > 0.999, "a regular gait is coherent");
+    // As many steps as bounces of each foot entered the rates.
+    assert!((s.step_rate[0] - s.bounce_rate[0]).abs() < 1e-12);
+    assert_eq!(wrap_cycle(0.75), -0.25);
+    assert_eq!(wrap_cycle(-0.5), 0.5);
+}
