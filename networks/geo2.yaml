@@ -40,8 +40,7 @@ figures:
       - ylabel: hip–knee phase Ph (rad)
         signals: [leg1.phase.phase, leg2.phase.phase, leg3.phase.phase, leg4.phase.phase]
 modules:
-  # The paw's pad (docs/geo2.md): a rubber pad under the foot's force sensor.
-  robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 2 cm/s, paw_stiffness: 750 N/m, paw_damping: 40 N*s/m, paw_travel: 10 mm } }
+  robot: { kind: geo2, params: { walk_window: 10 s, walk_speed: 2 cm/s } }
   tw_pos: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg } }
   tw_neg: { kind: arr, params: { frequency: $f, alpha: [8 Hz], delta: [180 deg], burst_length: 0.5, softness: 0.15, amplitude: 0 deg, initial_phase: 180 deg } }
   tw_neg_x: { kind: gain, params: { k: -1 } }

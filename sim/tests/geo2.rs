@@ -77,7 +77,8 @@ fn burst_length_converges_so_that_flexion_ends_just_after_touchdown() {
             lag * 1e3
         );
         assert!(early[i] > 0.1, "leg {} did not grow from ε", i + 1);
-        assert!(lo > 0.3 && hi < 0.7, "leg {}: BL in [{lo}, {hi}]", i + 1);
+        // On the padded paw the bursts settle at ~0.3 (the rigid ball: 0.45–0.59).
+        assert!(lo > 0.2 && hi < 0.7, "leg {}: BL in [{lo}, {hi}]", i + 1);
         assert!(hi - lo < 0.15, "leg {} wanders: [{lo}, {hi}]", i + 1);
         assert!(
             hi10 - lo10 < 0.05,

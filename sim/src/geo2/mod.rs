@@ -1,9 +1,10 @@
 //! GEO-II, Lewis's quadruped with a flexible spine (seed 002 §3.1, figures 4–5), as a rapier3d
 //! plant.
 //!
-//! Ten rigid bodies: a front and a rear body half joined by a three-degree-of-freedom spine (a
-//! spherical joint whose twist, pitch and yaw axes are servo-driven), and per leg a thigh and a
-//! shank with a ball foot. Hips and knees are revolute joints in the sagittal plane. Every joint
+//! Fourteen rigid bodies: a front and a rear body half joined by a three-degree-of-freedom spine
+//! (a spherical joint whose twist, pitch and yaw axes are servo-driven), and per leg a thigh, a
+//! shank and a ball foot on a sprung, damped pad along the shank (`paw_stiffness` 0: the ball
+//! is rigid on the shank and there are ten). Hips and knees are revolute joints in the sagittal plane. Every joint
 //! is a model-aircraft position servo: a rapier joint motor in position mode, force-based, with a
 //! stiffness (the servo's proportional band), a damping (its no-load speed) and a torque limit
 //! (its stall torque), all solved inside the constraint solver. Each foot has a pressure sensor:
@@ -68,8 +69,8 @@ use servo::{SPINE_DAMPING, SPINE_STALL, SPINE_STIFFNESS, STALL};
 
 /// GEO-II quadruped (seed 002 §3.1): 1.25 kg, front and rear body halves joined by a
 /// servo-driven 3-DOF spine (twist, pitch, yaw), four legs with hip and knee position
-/// servos (rapier motors: stiffness, damping, stall torque), ball feet with force-measured
-/// pressure sensors, a roll gyroscope. Legs 1 front-left, 2 front-right, 3 rear-right,
+/// servos (rapier motors: stiffness, damping, stall torque), ball feet on compliant pads with
+/// force-measured pressure sensors, a roll gyroscope. Legs 1 front-left, 2 front-right, 3 rear-right,
 /// 4 rear-left. Hip + = foot forward, knee + = flexed, twist + = front half left side up
 /// (unloads feet 1 and 3). Inputs are servo position commands; `payload` (kg) loads the
 /// front half. Report: distance, path length, heading and speed from the body's
@@ -194,18 +195,18 @@ pub struct Geo2 {
     /// ball foot radius
     #[param(dim = Dim::LENGTH, default = 0.008, gt = 0.0)]
     foot_radius: f64,
-    /// stiffness of the paw's pad between shank and ball foot; 0 = no pad (the ball is rigid
-    /// on the shank)
-    #[param(dim = PAD_STIFFNESS, default = 0.0, ge = 0.0)]
+    /// stiffness of the paw's pad between shank and ball foot (a soft foam foot: 4 mm under
+    /// the standing 3 N; docs/geo2.md); 0 = no pad, the ball is rigid on the shank
+    #[param(dim = PAD_STIFFNESS, default = 750.0, ge = 0.0)]
     paw_stiffness: f64,
     /// damping of the paw's pad
-    #[param(dim = PAD_DAMPING, default = 0.0, ge = 0.0)]
+    #[param(dim = PAD_DAMPING, default = 40.0, ge = 0.0)]
     paw_damping: f64,
     /// mass of the ball foot below the pad (part of `shank_mass`)
     #[param(dim = Dim::MASS, default = 0.005, gt = 0.0)]
     paw_mass: f64,
     /// how far the pad compresses before it bottoms out
-    #[param(dim = Dim::LENGTH, default = 0.005, gt = 0.0)]
+    #[param(dim = Dim::LENGTH, default = 0.01, gt = 0.0)]
     paw_travel: f64,
     /// foot–ground friction coefficient
     #[param(default = 0.8, ge = 0.0)]
