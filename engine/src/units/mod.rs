@@ -29,6 +29,7 @@ impl Dim {
     pub const TORQUE_PER_VOLT: Dim = Dim([0, 0, 1, 1, 0]);
     /// Torque per angular velocity (a motor's k_a): N·m·s/rad.
     pub const TORQUE_PER_ANGULAR_VELOCITY: Dim = Dim([2, 1, -1, 0, -1]);
+    pub const TORQUE_PER_ANGLE: Dim = Dim([2, 1, -2, 0, -1]);
 
     /// The dimension raised to `n`; `None` if an exponent leaves ±[`MAX_EXPONENT`].
     pub fn pow(self, n: i8) -> Option<Dim> {
@@ -130,6 +131,8 @@ impl Dim {
             d if d == Dim::VOLTAGE => "V, e.g. `4.8 V`",
             d if d == Dim::VELOCITY => "m/s or cm/s, e.g. `41 cm/s`",
             d if d == Dim::ANGULAR_VELOCITY => "deg/s or rad/s, e.g. `90 deg/s`",
+            d if d == Dim::TORQUE_PER_ANGLE => "N·m/rad, e.g. `5.6 N·m/rad`",
+            d if d == Dim::TORQUE_PER_ANGULAR_VELOCITY => "N·m·s/rad, e.g. `0.1 N·m·s/rad`",
             _ => "SI units",
         }
     }

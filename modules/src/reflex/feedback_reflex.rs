@@ -1,4 +1,3 @@
-use super::TORQUE_PER_ANGLE;
 use spinet_engine::kind::{Build, BuildError};
 use spinet_engine::prelude::*;
 
@@ -32,7 +31,7 @@ pub struct FeedbackReflex {
     #[param(dim = Dim::ANGLE, default = 0.0, bindable)]
     target: Slot,
     /// K, torque per rad of error
-    #[param(dim = TORQUE_PER_ANGLE, default = 1.0, bindable)]
+    #[param(dim = Dim::TORQUE_PER_ANGLE, default = 1.0, bindable)]
     stiffness: Slot,
     /// D, torque per rad/s
     #[param(dim = Dim::TORQUE_PER_ANGULAR_VELOCITY, default = 0.0, bindable)]

@@ -1,4 +1,3 @@
-use super::TORQUE_PER_ANGLE;
 use spinet_engine::prelude::*;
 
 /// What Lock Hip is doing.
@@ -45,7 +44,7 @@ pub struct LockHip {
     #[param(default = 1.0, sign)]
     direction: f64,
     /// holding stiffness
-    #[param(dim = TORQUE_PER_ANGLE, default = 100.0)]
+    #[param(dim = Dim::TORQUE_PER_ANGLE, default = 100.0)]
     kp: f64,
     /// holding damping
     #[param(dim = Dim::TORQUE_PER_ANGULAR_VELOCITY, default = 10.0)]

@@ -13,7 +13,6 @@ pub use lock_hip::LockHip;
 pub use xcom_reflex::XcomReflex;
 
 use spinet_engine::kind::{Kind, Registry};
-use spinet_engine::units::Dim;
 
 pub fn register(r: &mut Registry) {
     r.add(FeedbackReflex::decl());
@@ -21,6 +20,3 @@ pub fn register(r: &mut Registry) {
     r.add(LockHip::decl());
     r.add(XcomReflex::decl());
 }
-
-/// N·m per rad.
-const TORQUE_PER_ANGLE: Dim = Dim([2, 1, -2, 0, -1]);

@@ -39,8 +39,8 @@ use std::f64::consts::PI;
 const DEG: f64 = PI / 180.0;
 const KGF_CM: f64 = 0.098_066_5;
 
-const STIFFNESS: Dim = Dim([2, 1, -2, 0, 0]); // N·m/rad
-const DAMPING: Dim = Dim([2, 1, -1, 0, 0]); // N·m·s/rad
+const STIFFNESS: Dim = Dim::TORQUE_PER_ANGLE; // N·m/rad
+const DAMPING: Dim = Dim::TORQUE_PER_ANGULAR_VELOCITY; // N·m·s/rad
 const PAD_STIFFNESS: Dim = Dim([0, 1, -2, 0, 0]); // N/m
 const PAD_DAMPING: Dim = Dim([0, 1, -1, 0, 0]); // N·s/m
 const GRAVITY: Dim = Dim([1, 0, -2, 0, 0]);
