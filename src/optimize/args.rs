@@ -34,6 +34,13 @@ pub struct OptimizeArgs {
     /// `'robot.peak_torque<=150'` (SI); repeatable.
     #[arg(long, value_name = "NAME<=VALUE")]
     pub(super) constraint: Vec<String>,
+    /// Start every rollout from the network's state at this time instead of t = 0: the
+    /// network (with --set/--set-file, the optimised parameters at their network values) runs
+    /// this long once, and each rollout restores that snapshot, takes its own parameter values
+    /// and runs --duration more. For controller parameters: what shapes a module's state when
+    /// it is built (a body's dimensions) comes back with the snapshot.
+    #[arg(long, value_parser = parse_duration, value_name = "TIME")]
+    pub(super) from: Option<f64>,
     /// Simulated time of each rollout [default: the network's `duration:`, else 10 s].
     #[arg(long, value_parser = parse_duration)]
     pub(super) duration: Option<f64>,

@@ -151,7 +151,18 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
             return USAGE;
         }
     }
+    let start = match a.from {
+        Some(t) => match rollout::warm_up(&program, reg, t) {
+            Ok(s) => Some(Arc::new(s)),
+            Err(m) => {
+                eprintln!("error: {m}");
+                return USAGE;
+            }
+        },
+        None => None,
+    };
     let job = Job {
+        start,
         file: a.file.clone(),
         compile: a.compile.clone(),
         params: params
@@ -318,6 +329,7 @@ fn run(
             .iter()
             .map(|c| format!(" --constraint {c}"))
             .collect::<String>()
+            + &a.from.map_or(String::new(), |t| format!(" --from {t} s"))
     );
     let scored_file = dir.join("objective.txt");
     let mut rec = if a.resume {

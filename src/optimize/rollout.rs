@@ -10,7 +10,7 @@
 use super::objective::Objective;
 use crate::cli::{fall_flags, Compile};
 use spinet_engine::kind::Registry;
-use spinet_engine::{compile_file, Executor, Program};
+use spinet_engine::{compile_file, Executor, Program, Snapshot};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -25,6 +25,8 @@ pub struct Job {
     pub objective: Objective,
     /// Simulated time of a rollout.
     pub duration: f64,
+    /// The state every rollout starts from (`--from`), else a fresh executor's.
+    pub start: Option<Arc<Snapshot>>,
     /// Set by Ctrl-C: running rollouts end at their next look (every 100 ticks).
     pub stop: Arc<AtomicBool>,
     /// What PI² records per time step (None for PSO and EM).
@@ -112,6 +114,14 @@ impl Job {
             Err(_) => return Err(first_line(&c.render())),
         };
         let mut exec = Executor::new(&program, reg)?;
+        if let Some(snap) = &self.start {
+            exec.restore(snap).map_err(|e| format!("--from: {e}"))?;
+            // The snapshot's slots hold the warm-up's parameters: this rollout's own values
+            // (its compiled program's) go back into every bindable parameter's slot.
+            for p in &program.params {
+                exec.set(p.slot, program.arena[p.slot as usize]);
+            }
+        }
         let fallen = fall_flags(&program, reg);
         let ticks = (self.duration / program.dt).round() as u64;
         let mut rec = match &self.trace {
@@ -148,6 +158,25 @@ impl Job {
             None => phi,
         })
     }
+}
+
+/// The state at `time` of `program` run from its start: where `--from` rollouts begin.
+pub fn warm_up(program: &Program, reg: &Registry, time: f64) -> Result<Snapshot, String> {
+    let mut exec = Executor::new(program, reg)?;
+    let fallen = fall_flags(program, reg);
+    for k in 0..(time / program.dt).round() as u64 {
+        exec.tick();
+        if k % 100 == 99 && fallen.iter().any(|&s| exec.get(s) > 0.5) {
+            return Err(format!(
+                "--from: the network fell at {:.2} s, before the rollouts' start",
+                (k + 1) as f64 * program.dt
+            ));
+        }
+    }
+    if fallen.iter().any(|&s| exec.get(s) > 0.5) {
+        return Err("--from: the network has fallen at the rollouts' start".into());
+    }
+    Ok(exec.snapshot())
 }
 
 /// Records a PI² trace while a rollout runs: nothing allocated per tick (the vectors are

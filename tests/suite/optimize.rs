@@ -855,3 +855,73 @@ fn a_weighted_objective_and_a_constraint_move_the_optimum() {
         refused(&o, says);
     }
 }
+
+#[test]
+fn from_starts_every_rollout_in_the_warm_ups_state_with_its_own_parameters() {
+    let run = |dir: &std::path::Path, from: &[&str]| {
+        let mut a = vec![
+            "optimize",
+            "tests/fixtures/optimize/clock_bowl.yaml",
+            "--param",
+            "x=-5:6",
+            "--minimize",
+            "f.y",
+            "--particles",
+            "10",
+            "--iterations",
+            "30",
+            "--seed",
+            "3",
+            "--jobs",
+            "2",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        a.extend_from_slice(from);
+        let o = spinet(&a);
+        assert!(o.status.success(), "{}", text(&o));
+        let best: f64 = text(&o)
+            .split("min f.y = ")
+            .nth(1)
+            .and_then(|s| s.split_whitespace().next())
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(f64::NAN);
+        let best_yaml = std::fs::read_to_string(dir.join("best.yaml")).unwrap();
+        let x: f64 = best_yaml
+            .lines()
+            .find_map(|l| l.strip_prefix("x:"))
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or(f64::NAN);
+        (best, x)
+    };
+    let (fresh, x0) = run(&scratch("opt-from-0"), &[]);
+    let dir = scratch("opt-from");
+    let (from, x1) = run(&dir, &["--from", "0.5 s"]);
+    // The clock τ goes on from 0.5 s: 0.1 → 0.6; the optimum x = 1 is found from the snapshot
+    // too, so each rollout's own x (a bindable parameter) replaced the warm-up's x = 0.
+    assert!((fresh - 0.1).abs() < 0.01, "{fresh}");
+    assert!((from - 0.6).abs() < 0.01, "{from}");
+    assert!(
+        (x0 - 1.0).abs() < 0.05 && (x1 - 1.0).abs() < 0.05,
+        "{x0} {x1}"
+    );
+    // --resume must continue with the same start.
+    let o = spinet(&[
+        "optimize",
+        "tests/fixtures/optimize/clock_bowl.yaml",
+        "--param",
+        "x=-5:6",
+        "--minimize",
+        "f.y",
+        "--particles",
+        "10",
+        "--iterations",
+        "31",
+        "--seed",
+        "3",
+        "--out",
+        dir.to_str().unwrap(),
+        "--resume",
+    ]);
+    refused(&o, "--from 0.5 s");
+}
