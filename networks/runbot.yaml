@@ -17,18 +17,9 @@ params:
   G_M_h: 2.5                  # hip motor-neuron gain (seed 003 appendix B: 2.5, mid stable area)
   Theta_ES_h: 120 deg         # hip extensor threshold = AEA (centre of the simulated stable region)
 modules:
-  robot:
-    kind: runbot
-    params:
-      # Choices where the papers are silent (docs/runbot.md, "deviations"); the same body is
-      # in runbot_learning.yaml (a test keeps them equal).
-      trunk_com_y: -1 cm              # trunk CoM 1 cm below the hip axis: calibrated on the
-                                      # paper's observables (slow gait ≈ 0.41 m/s exists,
-                                      # widest Θ_ES,h range), not on speed
-      hip_rotor_inertia: 5e-4 kg*m^2  # eq. 13's I1 = k_a·τ_m with τ_m = 5.4 ms
-      knee_rotor_inertia: 5e-5 kg*m^2 # the same τ_m for the knee servo (k_a = 0.0093)
-      substeps: 4                     # 4 × 0.25 ms per 1 ms tick: speed within 0.5 % of 16
-                                      # substeps (convergence table)
+  # The kind's own body: its choices where the papers are silent are listed in docs/runbot.md
+  # ("deviations"); a test keeps this file's robot equal to the other RunBot networks'.
+  robot: { kind: runbot }
   params:
     doc: The two free parameters as signals, so one `set` (or a learner) changes every use.
     modules:

@@ -16,14 +16,9 @@ include: [lib/runbot_reflexes.yaml]
 params:
   seed: 1                     # seed of the learner's random escape direction
 modules:
-  robot:
-    kind: runbot
-    params:
-      # The body of networks/runbot.yaml (a test keeps the two equal; docs/runbot.md).
-      trunk_com_y: -1 cm
-      hip_rotor_inertia: 5e-4 kg*m^2
-      knee_rotor_inertia: 5e-5 kg*m^2
-      substeps: 4
+  # The kind's own body: its choices where the papers are silent are listed in docs/runbot.md
+  # ("deviations"); a test keeps this file's robot equal to the other RunBot networks'.
+  robot: { kind: runbot }
   learner:
     kind: policy_gradient
     params:

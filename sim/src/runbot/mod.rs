@@ -109,8 +109,9 @@ pub struct RunBot {
     /// mean forward speed over the last whole gait cycle (two steps); 0 before the first
     #[output(dim = Dim::VELOCITY)]
     cycle_speed: Slot,
-    /// physics steps per tick (0.5 ms each at 1 kHz)
-    #[param(default = 2, ge = 1.0, le = 1000.0)]
+    /// physics steps per tick (0.25 ms each at 1 kHz: speed within 1 % of 16 substeps, the
+    /// convergence table of docs/runbot.md)
+    #[param(default = 4, ge = 1.0, le = 1000.0)]
     substeps: usize,
     /// rapier solver iterations (TGS small steps) per physics step
     #[param(default = 4, ge = 1.0, le = 100.0)]
@@ -124,9 +125,10 @@ pub struct RunBot {
     /// trunk centre of mass before the hip axis (seed 003: about 3 cm)
     #[param(dim = Dim::LENGTH, default = 0.03)]
     trunk_com_x: f64,
-    /// trunk centre of mass above the hip axis (negative: below; not given by the papers, see
-    /// docs/runbot.md)
-    #[param(dim = Dim::LENGTH, default = -0.03)]
+    /// trunk centre of mass above the hip axis (negative: below; not given by the papers:
+    /// calibrated on the paper's observables — a slow gait near 0.41 m/s exists, the widest
+    /// Θ_ES,h range — not on speed; docs/runbot.md)
+    #[param(dim = Dim::LENGTH, default = -0.01)]
     trunk_com_y: f64,
     /// thigh mass incl. the knee servo
     #[param(dim = Dim::MASS, default = 0.06, gt = 0.0)]
@@ -180,11 +182,12 @@ pub struct RunBot {
     #[param(dim = Dim::TORQUE, default = KNEE_STALL, gt = 0.0)]
     knee_max_torque: f64,
     /// servo rotor inertia reflected through the gears (J_r·N²), added to the thigh about the
-    /// hip
-    #[param(dim = INERTIA, default = 0.0, ge = 0.0)]
+    /// hip: eq. 13's I1 = k_a·τ_m with τ_m = 5.4 ms
+    #[param(dim = INERTIA, default = 5e-4, ge = 0.0)]
     hip_rotor_inertia: f64,
-    /// knee servo reflected rotor inertia, added to the shank about the knee
-    #[param(dim = INERTIA, default = 0.0, ge = 0.0)]
+    /// knee servo reflected rotor inertia, added to the shank about the knee (the same τ_m,
+    /// k_a = 0.0093)
+    #[param(dim = INERTIA, default = 5e-5, ge = 0.0)]
     knee_rotor_inertia: f64,
     /// hip gear-train Coulomb friction (solved as a velocity-zero motor bounded by this torque)
     #[param(dim = Dim::TORQUE, default = 0.05, ge = 0.0)]
