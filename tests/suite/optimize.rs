@@ -856,29 +856,34 @@ fn a_weighted_objective_and_a_constraint_move_the_optimum() {
     }
 }
 
+/// PSO on clock_bowl.yaml (f = (x − 1)² + simulated time) into `dir`, with `extra` options.
+fn clock_bowl(dir: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let mut a = vec![
+        "optimize",
+        "tests/fixtures/optimize/clock_bowl.yaml",
+        "--param",
+        "x=-5:6",
+        "--minimize",
+        "f.y",
+        "--particles",
+        "10",
+        "--seed",
+        "3",
+        "--jobs",
+        "2",
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    a.extend_from_slice(extra);
+    spinet(&a)
+}
+
 #[test]
 fn from_starts_every_rollout_in_the_warm_ups_state_with_its_own_parameters() {
     let run = |dir: &std::path::Path, from: &[&str]| {
-        let mut a = vec![
-            "optimize",
-            "tests/fixtures/optimize/clock_bowl.yaml",
-            "--param",
-            "x=-5:6",
-            "--minimize",
-            "f.y",
-            "--particles",
-            "10",
-            "--iterations",
-            "30",
-            "--seed",
-            "3",
-            "--jobs",
-            "2",
-            "--out",
-            dir.to_str().unwrap(),
-        ];
+        let mut a = vec!["--iterations", "30"];
         a.extend_from_slice(from);
-        let o = spinet(&a);
+        let o = clock_bowl(dir, &a);
         assert!(o.status.success(), "{}", text(&o));
         let best: f64 = text(&o)
             .split("min f.y = ")
@@ -906,22 +911,8 @@ fn from_starts_every_rollout_in_the_warm_ups_state_with_its_own_parameters() {
         "{x0} {x1}"
     );
     // --resume must continue with the same start.
-    let o = spinet(&[
-        "optimize",
-        "tests/fixtures/optimize/clock_bowl.yaml",
-        "--param",
-        "x=-5:6",
-        "--minimize",
-        "f.y",
-        "--particles",
-        "10",
-        "--iterations",
-        "31",
-        "--seed",
-        "3",
-        "--out",
-        dir.to_str().unwrap(),
-        "--resume",
-    ]);
-    refused(&o, "--from 0.5 s");
+    refused(
+        &clock_bowl(&dir, &["--iterations", "31", "--resume"]),
+        "--from 0.5 s",
+    );
 }
