@@ -46,10 +46,12 @@ fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
     // Frames flowing: y = 2x. A writer counts its ticks on (a frame 0 would start a new
     // session).
     let k = std::cell::Cell::new(0u64);
+    let last_sent = std::cell::Cell::new(Instant::now());
     let feed = |v: f64, d: Duration| {
         let end = Instant::now() + d;
         while Instant::now() < end {
             c.publish(k.get(), 0.0, |f| f[x] = v).unwrap();
+            last_sent.set(Instant::now());
             k.set(k.get() + 1);
             std::thread::sleep(Duration::from_millis(1));
         }
@@ -69,7 +71,6 @@ fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
     // Inputs stop: outputs go to -7 once 200 ms have passed, cleanly from one tick to the next.
     feed(1.5, Duration::from_millis(100));
     c.drain_outputs();
-    let stop = Instant::now();
     let mut last_good: Option<u64> = None;
     let first_safe = loop {
         let (tick, v) = c
@@ -85,13 +86,15 @@ fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
             break tick;
         }
     };
-    let waited = stop.elapsed();
+    // From the last input frame sent (not from after the drain, which a loaded machine can
+    // make last longer than the margin): the daemon cannot go safe before its 30 ms.
+    let waited = last_sent.get().elapsed();
     let good = last_good.expect("good frames after the inputs stopped");
     // (A reader on a loaded machine may lose an output frame or two: the ticks need not be
     // consecutive; what matters is that no other value came between.)
     assert!(first_safe > good);
     assert!(
-        waited >= Duration::from_millis(28),
+        waited >= Duration::from_millis(29),
         "safe after {waited:?}, before the timeout"
     );
     let s = bus.status("net_s");
