@@ -19,6 +19,17 @@ params:
   v_cmd: 1.0                # Walking Speed (m/s, a plain number: it drives a `constant`)
   direction: 0 rad          # Walking Direction: the heading Control Pelvis Yaw holds
   walk_at: 1 s              # Walk is commanded from this time on
+  walk: 1                   # Walking (the GUI's slider, L402): 1 walk, 0 stop (Walking Termination); `--at '20 s:walk=0'`
+  # Walking Termination: slow down (speed command 0), a closing step beside the stance foot, Stand
+  v_close: 0.3 m/s          # the closing step starts once the CoM is slower than this
+  close_gap: 8 cm           # the feet count as side by side when the ankles are this close (sagittal)
+  stand_load: 100 N         # and both feet carry at least this
+  close_k: 1.09 rad/m       # closing step: the swing hip flexes this much further per m of XcoM ahead of close_xcom (1/leg length, 0.92 m)
+  close_xcom: 8 cm          # the XcoM ahead of the stance ankle that a foot set beside it leaves to Stand
+  close_hip_x_k: 400 N·m/rad  # closing step: the swing hip X follows the stance hip's angle (feet at hip width)
+  close_hip_x_d: 20 N·m·s/rad
+  stand_floor: 0.3          # Stiffness Control: the Stand holders' share when Stand takes over from walking
+  stand_rise: 0.3 s         # Stiffness Control: time constant of the rise to full stiffness
   init_load: 0.9          # (by hand, on the outcome) initiation: the right foot's load share that starts the first step
   lat_shift: 8.5 cm         # initiation: lateral XcoM target shift onto the right foot
   # a push on the torso's CoM (the issue's skill 4: 300 N for 0.1 s while walking); 0 = none
@@ -148,17 +159,49 @@ modules:
     modules:
       v_cmd: { kind: constant, params: { value: $v_cmd } }
       walk_command: { kind: step, params: { at: $walk_at } }
+      walking: { kind: constant, params: { value: $walk } }   # the GUI's Walking slider
+      walk_desire: { kind: product }
       stand: { kind: behavior, params: { stimulation: enabled } }
       walk: { kind: behavior, params: { stimulation: enabled } }
       walking_initiation: { kind: sequence_stimulator }
       walking_cyclic: { kind: sequence_stimulator, params: { threshold: $init_load } }
+      # Walking Termination: active while cyclic walking goes on without Walk (a = ι = cyclic·(1 − walk));
+      # it keeps Walking Cyclic stimulated until the closing step has ended on both feet
+      walking_termination: { kind: behavior }
+      cyclic_stimulation: { kind: fusion_max, params: { inputs: 2, stimulation: enabled } }
+      # the speed command the walking units see: v_cmd while Walk is active, 0 while terminating
+      walking_speed: { kind: behavior, params: { stimulation: enabled } }
+      # Stiffness Control: the Stand holders' stiffness follows Stand with a first-order lag from a
+      # floor, so that Stand takes the walking posture over without a jump (1 while standing)
+      stiffness_control: { kind: behavior }
+      stiffness_lag: { kind: integrator, params: { k: 1 s / $stand_rise, initial: 1 } }
+      stiffness_error: { kind: sum }
+      neg_stiffness_lag: { kind: gain, params: { k: -1 } }
+      stiffness_share: { kind: gain, params: { k: 1 - $stand_floor } }
+      stiffness_level: { kind: sum, params: { bias: $stand_floor } }
     connections:
-      - walk_command.y -> walk.desire
+      - walk_command.y -> walk_desire.u
+      - walking.y -> walk_desire.u
+      - walk_desire.y -> walk.desire
+      - walk.a -> cyclic_stimulation.a0
+      - walking_termination.a -> cyclic_stimulation.a1
+      - { from: walking_cyclic.a, to: walking_termination.s, delay: 1 }
+      - walk.a -> walking_termination.i
+      - v_cmd.y -> walking_speed.u
+      - walking_termination.a -> walking_speed.i
+      - stand.a -> stiffness_error.u
+      - stiffness_lag.y -> neg_stiffness_lag.u
+      - neg_stiffness_lag.y -> stiffness_error.u
+      - stiffness_error.y -> stiffness_lag.u
+      - stiffness_lag.y -> stiffness_share.u
+      - stiffness_share.y -> stiffness_level.u
+      - stiffness_level.y -> stiffness_control.desire
+      - stand.a -> stiffness_control.s
       - { from: walking_cyclic.a, to: stand.i, delay: 1 }   # Walking Cyclic ends Stand
       - walk.a -> walking_initiation.s
       - stand.a -> walking_initiation.prev
       - { from: walking_cyclic.a, to: walking_initiation.i, delay: 1 }
-      - walk.a -> walking_cyclic.s
+      - cyclic_stimulation.a -> walking_cyclic.s
       - walking_initiation.a -> walking_cyclic.prev
   walking_phase:            # "Walking Phase" (L413–L429)
     modules:
@@ -182,9 +225,42 @@ modules:
       walking_phase_3_right: { kind: behavior }   # trunk stabilisation, double support
       walking_phase_4_right: { kind: behavior }   # toe lift-off / swing
       walking_phase_5_right: { kind: behavior }   # heel strike
+      # Walking Termination (not units of the seed's tables, which name only the brain's behavior):
+      # the closing step, once the CoM is slower than v_close; then Stand, once both feet are
+      # loaded side by side
+      closing_step: { kind: sequence_stimulator }
+      trailing: { kind: fusion_max, params: { inputs: 2, stimulation: enabled } }   # a leg in Walking Phase 3 (double support, before its swing)
+      slow: { kind: sigmoid, params: { threshold: $v_close * 1 s / 1 m, slope: -100 } }
+      swinging: { kind: fusion_max, params: { inputs: 2, stimulation: enabled } }   # a leg in Walking Phase 4 (toe lift-off, swing)
+      closing_swing: { kind: sequence_stimulator }   # the closing step's leg has left the ground
+      feet_together: { kind: sequence_stimulator }
+      loaded_left: { kind: sigmoid, params: { threshold: $stand_load / 1 N, slope: 0.2 } }
+      loaded_right: { kind: sigmoid, params: { threshold: $stand_load / 1 N, slope: 0.2 } }
+      neg_com_x_left: { kind: gain, params: { k: -1 } }
+      foot_gap: { kind: sum }             # left ankle ahead of the right ankle (m)
+      gap_above: { kind: sigmoid, params: { threshold: -$close_gap / 1 m, slope: 200 } }
+      gap_below: { kind: sigmoid, params: { threshold: $close_gap / 1 m, slope: -200 } }
+      together: { kind: product }
     connections:
       - left.phase -> right.other
       - right.phase -> left.other
+      - slow.y -> closing_step.cond
+      - walking_phase_3_left.a -> trailing.a0
+      - walking_phase_3_right.a -> trailing.a1
+      - trailing.a -> closing_step.prev
+      - walking_phase_4_left.a -> swinging.a0
+      - walking_phase_4_right.a -> swinging.a1
+      - closing_step.a -> closing_swing.prev
+      - swinging.a -> closing_swing.cond
+      - closing_swing.a -> feet_together.prev
+      - loaded_left.y -> together.u
+      - loaded_right.y -> together.u
+      - neg_com_x_left.y -> foot_gap.u
+      - foot_gap.y -> gap_above.u
+      - foot_gap.y -> gap_below.u
+      - gap_above.y -> together.u
+      - gap_below.y -> together.u
+      - together.y -> feet_together.cond
   spinal_cord:              # "Reflexes Spinal Cord" (L430–L443)
     modules:
       balance_ankle_pitch_left: { kind: xcom_reflex, params: { length: $l_pend, gain: $xcom_gain, target: $xcom_target } }
@@ -217,6 +293,12 @@ modules:
       swing_compensation_left: { kind: behavior }
       swing_compensation_left_hip: { kind: gain, params: { k: -$swing_comp } }
       lock_zone_left: { kind: sum, params: { bias: $lock_zone / 1 rad } }
+      placement_walk_left: { kind: behavior, params: { stimulation: enabled } }   # the walking placement, inhibited by the closing step
+      placement_close_left: { kind: behavior }    # the closing step's placement: the other (stance) hip's angle
+      placement_target_left: { kind: sum }
+      close_target_left: { kind: sum, params: { bias: $close_k * $close_xcom / 1 rad } }   # α̂ = stance hip angle − close_k·(XcoM − close_xcom)
+      close_capture_left: { kind: gain, params: { k: -$close_k * 1 m / 1 rad } }
+      close_hip_x_left: { kind: feedback_reflex, params: { stiffness: $close_hip_x_k, damping: $close_hip_x_d } }   # closing step: the swing leg parallel to the stance leg (feet at hip width)
       upright_trunk_right: { kind: feedback_reflex, params: { target: $trunk_lean, stiffness: $trunk_k, damping: $trunk_d } }
       upright_trunk_right_hip: { kind: gain, params: { k: -1 } }
       control_pelvis_roll_right: { kind: feedback_reflex, params: { target: 0 rad, stiffness: $roll_k, damping: $roll_d } }
@@ -234,6 +316,12 @@ modules:
       swing_compensation_right: { kind: behavior }
       swing_compensation_right_hip: { kind: gain, params: { k: -$swing_comp } }
       lock_zone_right: { kind: sum, params: { bias: $lock_zone / 1 rad } }
+      placement_walk_right: { kind: behavior, params: { stimulation: enabled } }   # the walking placement, inhibited by the closing step
+      placement_close_right: { kind: behavior }    # the closing step's placement: the other (stance) hip's angle
+      placement_target_right: { kind: sum }
+      close_target_right: { kind: sum, params: { bias: $close_k * $close_xcom / 1 rad } }   # α̂ = stance hip angle − close_k·(XcoM − close_xcom)
+      close_capture_right: { kind: gain, params: { k: -$close_k * 1 m / 1 rad } }
+      close_hip_x_right: { kind: feedback_reflex, params: { stiffness: $close_hip_x_k, damping: $close_hip_x_d } }   # closing step: the swing leg parallel to the stance leg (feet at hip width)
   left_leg: { template: b4lc_leg, params: {
       side: 1, l_pend: $l_pend, lat_gain: $lat_gain, lat_mid: $lat_mid,
       heel_on: $heel_on, heel_strike_hold: $heel_strike_hold,
@@ -279,7 +367,17 @@ connections:
   - push_x.y -> robot.push_fx
   - push_y.y -> robot.push_fy
   # brain → walking phase
+  - brain.walking_termination.a -> walking_phase.closing_step.s
+  - brain.walking_termination.a -> walking_phase.closing_swing.s
+  - brain.walking_termination.a -> walking_phase.feet_together.s
+  - { from: walking_phase.feet_together.a, to: brain.walking_cyclic.i, delay: 1 }
+  - robot.com_vx -> walking_phase.slow.u
+  - robot.load_l -> walking_phase.loaded_left.u
+  - robot.load_r -> walking_phase.loaded_right.u
+  - robot.com_x_l -> walking_phase.neg_com_x_left.u
+  - robot.com_x_r -> walking_phase.foot_gap.u
   - brain.stand.a -> walking_phase.stand.s
+  - brain.stiffness_control.a -> walking_phase.stand.desire
   - brain.walking_initiation.a -> walking_phase.walking_initiation_right.s
   - walking_phase.init_shift.y -> walking_phase.walking_initiation_right.u
   - brain.walking_cyclic.a -> walking_phase.spg_walking.s
@@ -334,7 +432,7 @@ connections:
   - robot.com_vy -> left_leg.com_vy.u
   - robot.pelvis_pitch -> left_leg.pelvis_pitch.u
   - robot.pelvis_roll -> left_leg.pelvis_roll.u
-  - brain.v_cmd.y -> left_leg.v_cmd.u
+  - brain.walking_speed.y -> left_leg.v_cmd.u
   - left_leg.tau_hip_y.y -> robot.tau_l_hip_y
   - left_leg.tau_hip_x.y -> robot.tau_l_hip_x
   - left_leg.tau_hip_z.y -> robot.tau_l_hip_z
@@ -362,7 +460,7 @@ connections:
   - robot.com_vy -> right_leg.com_vy.u
   - robot.pelvis_pitch -> right_leg.pelvis_pitch.u
   - robot.pelvis_roll -> right_leg.pelvis_roll.u
-  - brain.v_cmd.y -> right_leg.v_cmd.u
+  - brain.walking_speed.y -> right_leg.v_cmd.u
   - right_leg.tau_hip_y.y -> robot.tau_r_hip_y
   - right_leg.tau_hip_x.y -> robot.tau_r_hip_x
   - right_leg.tau_hip_z.y -> robot.tau_r_hip_z
@@ -396,7 +494,7 @@ connections:
   - lower_trunk.lat_foot_placem_left.tau -> left_leg.tau_hip_x.u
   # swing hip Y: Lock Hip brakes, then holds the sagittal placement α̂ = −ψ0 − kv·vx + kc·v_cmd − pelvis pitch
   - robot.com_vx -> lower_trunk.placement_speed_left.u
-  - brain.v_cmd.y -> lower_trunk.placement_cmd_left.u
+  - brain.walking_speed.y -> lower_trunk.placement_cmd_left.u
   - lower_trunk.placement_speed_left.y -> lower_trunk.foot_placement_left.u
   - lower_trunk.placement_cmd_left.y -> lower_trunk.foot_placement_left.u
   - left_leg.neg_pelvis_pitch.y -> lower_trunk.foot_placement_left.u
@@ -408,8 +506,27 @@ connections:
   - lower_trunk.swing_compensation_left_hip.y -> lower_trunk.swing_compensation_left.u
   - lower_trunk.swing_compensation_left.y -> left_leg.tau_hip_y.u
   - lower_trunk.foot_placement_left.y -> lower_trunk.placement_limit_left.u
-  - lower_trunk.placement_limit_left.y -> lower_trunk.lock_hip_left.target
-  - lower_trunk.placement_limit_left.y -> lower_trunk.lock_zone_left.u
+  # Walking Termination's closing step: the swing hip's target becomes the stance hip's angle
+  # (the foot lands beside the stance foot), at hip width (Lat. Foot Placement is inhibited)
+  - lower_trunk.placement_limit_left.y -> lower_trunk.placement_walk_left.u
+  - walking_phase.closing_step.a -> lower_trunk.placement_walk_left.i
+  - walking_phase.closing_step.a -> lower_trunk.placement_close_left.s
+  - robot.q_r_hip_y -> lower_trunk.close_target_left.u
+  - spinal_cord.forward_velocity_right.xcom -> lower_trunk.close_capture_left.u
+  - lower_trunk.close_capture_left.y -> lower_trunk.close_target_left.u
+  - lower_trunk.close_target_left.y -> lower_trunk.placement_close_left.u
+  - lower_trunk.placement_walk_left.y -> lower_trunk.placement_target_left.u
+  - lower_trunk.placement_close_left.y -> lower_trunk.placement_target_left.u
+  - lower_trunk.placement_target_left.y -> lower_trunk.lock_hip_left.target
+  - lower_trunk.placement_target_left.y -> lower_trunk.lock_zone_left.u
+  - walking_phase.closing_step.a -> lower_trunk.lat_foot_placem_left.i
+  - walking_phase.closing_step.a -> lower_trunk.hold_joint_pos_hip_x_left.i
+  - left_leg.ph45.a -> lower_trunk.close_hip_x_left.s
+  - lower_trunk.placement_walk_left.a -> lower_trunk.close_hip_x_left.i
+  - robot.q_r_hip_x -> lower_trunk.close_hip_x_left.target
+  - left_leg.q_hip_x.y -> lower_trunk.close_hip_x_left.angle
+  - left_leg.w_hip_x.y -> lower_trunk.close_hip_x_left.omega
+  - lower_trunk.close_hip_x_left.tau -> left_leg.tau_hip_x.u
   - lower_trunk.lock_zone_left.y -> lower_trunk.lock_hip_left.zone_start
   - left_leg.ph45.a -> lower_trunk.lock_hip_left.s
   - left_leg.q_hip_y.y -> lower_trunk.lock_hip_left.angle
@@ -424,7 +541,7 @@ connections:
   - robot.com_x_l -> spinal_cord.forward_velocity_left.d
   - robot.com_vx -> spinal_cord.forward_velocity_left.d_dot
   - robot.com_x_l -> spinal_cord.forward_velocity_target_left.u
-  - brain.v_cmd.y -> spinal_cord.velocity_xcom_left.u
+  - brain.walking_speed.y -> spinal_cord.velocity_xcom_left.u
   - spinal_cord.velocity_xcom_left.y -> spinal_cord.forward_velocity_target_left.u
   - spinal_cord.forward_velocity_target_left.y -> spinal_cord.forward_velocity_left.target
   - spinal_cord.forward_velocity_left.tau -> left_leg.tau_ankle_y.u
@@ -473,7 +590,7 @@ connections:
   - lower_trunk.lat_foot_placem_right.tau -> right_leg.tau_hip_x.u
   # swing hip Y: Lock Hip brakes, then holds the sagittal placement α̂ = −ψ0 − kv·vx + kc·v_cmd − pelvis pitch
   - robot.com_vx -> lower_trunk.placement_speed_right.u
-  - brain.v_cmd.y -> lower_trunk.placement_cmd_right.u
+  - brain.walking_speed.y -> lower_trunk.placement_cmd_right.u
   - lower_trunk.placement_speed_right.y -> lower_trunk.foot_placement_right.u
   - lower_trunk.placement_cmd_right.y -> lower_trunk.foot_placement_right.u
   - right_leg.neg_pelvis_pitch.y -> lower_trunk.foot_placement_right.u
@@ -485,8 +602,27 @@ connections:
   - lower_trunk.swing_compensation_right_hip.y -> lower_trunk.swing_compensation_right.u
   - lower_trunk.swing_compensation_right.y -> right_leg.tau_hip_y.u
   - lower_trunk.foot_placement_right.y -> lower_trunk.placement_limit_right.u
-  - lower_trunk.placement_limit_right.y -> lower_trunk.lock_hip_right.target
-  - lower_trunk.placement_limit_right.y -> lower_trunk.lock_zone_right.u
+  # Walking Termination's closing step: the swing hip's target becomes the stance hip's angle
+  # (the foot lands beside the stance foot), at hip width (Lat. Foot Placement is inhibited)
+  - lower_trunk.placement_limit_right.y -> lower_trunk.placement_walk_right.u
+  - walking_phase.closing_step.a -> lower_trunk.placement_walk_right.i
+  - walking_phase.closing_step.a -> lower_trunk.placement_close_right.s
+  - robot.q_l_hip_y -> lower_trunk.close_target_right.u
+  - spinal_cord.forward_velocity_left.xcom -> lower_trunk.close_capture_right.u
+  - lower_trunk.close_capture_right.y -> lower_trunk.close_target_right.u
+  - lower_trunk.close_target_right.y -> lower_trunk.placement_close_right.u
+  - lower_trunk.placement_walk_right.y -> lower_trunk.placement_target_right.u
+  - lower_trunk.placement_close_right.y -> lower_trunk.placement_target_right.u
+  - lower_trunk.placement_target_right.y -> lower_trunk.lock_hip_right.target
+  - lower_trunk.placement_target_right.y -> lower_trunk.lock_zone_right.u
+  - walking_phase.closing_step.a -> lower_trunk.lat_foot_placem_right.i
+  - walking_phase.closing_step.a -> lower_trunk.hold_joint_pos_hip_x_right.i
+  - right_leg.ph45.a -> lower_trunk.close_hip_x_right.s
+  - lower_trunk.placement_walk_right.a -> lower_trunk.close_hip_x_right.i
+  - robot.q_l_hip_x -> lower_trunk.close_hip_x_right.target
+  - right_leg.q_hip_x.y -> lower_trunk.close_hip_x_right.angle
+  - right_leg.w_hip_x.y -> lower_trunk.close_hip_x_right.omega
+  - lower_trunk.close_hip_x_right.tau -> right_leg.tau_hip_x.u
   - lower_trunk.lock_zone_right.y -> lower_trunk.lock_hip_right.zone_start
   - right_leg.ph45.a -> lower_trunk.lock_hip_right.s
   - right_leg.q_hip_y.y -> lower_trunk.lock_hip_right.angle
@@ -501,7 +637,7 @@ connections:
   - robot.com_x_r -> spinal_cord.forward_velocity_right.d
   - robot.com_vx -> spinal_cord.forward_velocity_right.d_dot
   - robot.com_x_r -> spinal_cord.forward_velocity_target_right.u
-  - brain.v_cmd.y -> spinal_cord.velocity_xcom_right.u
+  - brain.walking_speed.y -> spinal_cord.velocity_xcom_right.u
   - spinal_cord.velocity_xcom_right.y -> spinal_cord.forward_velocity_target_right.u
   - spinal_cord.forward_velocity_target_right.y -> spinal_cord.forward_velocity_right.target
   - spinal_cord.forward_velocity_right.tau -> right_leg.tau_ankle_y.u
