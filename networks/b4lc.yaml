@@ -26,6 +26,8 @@ params:
   stand_load: 100 N         # and both feet carry at least this
   close_k: 1.09 rad/m       # closing step: the swing hip flexes this much further per m of XcoM ahead of close_xcom (1/leg length, 0.92 m)
   close_xcom: 8 cm          # the XcoM ahead of the stance ankle that a foot set beside it leaves to Stand
+  stand_xcom_margin: 2 cm   # Stand takes over only with the frontal XcoM this far inside both ankles (else one more closing step)
+  stand_width: 17 cm        # closing step: the feet side by side at hip width (the hip spacing, as standing)
   close_hip_x_k: 400 N·m/rad  # closing step: the swing hip X follows the stance hip's angle (feet at hip width)
   close_hip_x_d: 20 N·m·s/rad
   stand_floor: 0.3          # Stiffness Control: the Stand holders' share when Stand takes over from walking
@@ -238,8 +240,14 @@ modules:
       loaded_right: { kind: sigmoid, params: { threshold: $stand_load / 1 N, slope: 0.2 } }
       neg_com_x_left: { kind: gain, params: { k: -1 } }
       foot_gap: { kind: sum }             # left ankle ahead of the right ankle (m)
+      neg_com_y_left: { kind: gain, params: { k: -1 } }
+      foot_width: { kind: sum }           # left ankle left of the right ankle (m)
+      half_width_left: { kind: gain, params: { k: -0.5 } }    # the feet's midpoint, left of the left ankle
+      half_width_right: { kind: gain, params: { k: 0.5 } }    # and left of the right ankle
       gap_above: { kind: sigmoid, params: { threshold: -$close_gap / 1 m, slope: 200 } }
       gap_below: { kind: sigmoid, params: { threshold: $close_gap / 1 m, slope: -200 } }
+      xcom_inside_left: { kind: sigmoid, params: { threshold: -$stand_xcom_margin / 1 m, slope: -200 } }   # frontal XcoM right of the left ankle
+      xcom_inside_right: { kind: sigmoid, params: { threshold: $stand_xcom_margin / 1 m, slope: 200 } }   # and left of the right ankle
       together: { kind: product }
     connections:
       - left.phase -> right.other
@@ -260,6 +268,8 @@ modules:
       - foot_gap.y -> gap_below.u
       - gap_above.y -> together.u
       - gap_below.y -> together.u
+      - xcom_inside_left.y -> together.u
+      - xcom_inside_right.y -> together.u
       - together.y -> feet_together.cond
   spinal_cord:              # "Reflexes Spinal Cord" (L430–L443)
     modules:
@@ -297,8 +307,10 @@ modules:
       placement_close_left: { kind: behavior }    # the closing step's placement: the other (stance) hip's angle
       placement_target_left: { kind: sum }
       close_target_left: { kind: sum, params: { bias: $close_k * $close_xcom / 1 rad } }   # α̂ = stance hip angle − close_k·(XcoM − close_xcom)
+      close_width_left: { kind: sum, params: { bias: $close_k * $stand_width / 1 rad } }   # hip X target = q ± close_k·(stand_width − foot width)
+      close_width_gain_left: { kind: gain, params: { k: -$close_k * 1 m / 1 rad } }
       close_capture_left: { kind: gain, params: { k: -$close_k * 1 m / 1 rad } }
-      close_hip_x_left: { kind: feedback_reflex, params: { stiffness: $close_hip_x_k, damping: $close_hip_x_d } }   # closing step: the swing leg parallel to the stance leg (feet at hip width)
+      close_hip_x_left: { kind: feedback_reflex, params: { stiffness: $close_hip_x_k, damping: $close_hip_x_d } }   # closing step: the swing foot to hip width beside the stance foot
       upright_trunk_right: { kind: feedback_reflex, params: { target: $trunk_lean, stiffness: $trunk_k, damping: $trunk_d } }
       upright_trunk_right_hip: { kind: gain, params: { k: -1 } }
       control_pelvis_roll_right: { kind: feedback_reflex, params: { target: 0 rad, stiffness: $roll_k, damping: $roll_d } }
@@ -320,8 +332,10 @@ modules:
       placement_close_right: { kind: behavior }    # the closing step's placement: the other (stance) hip's angle
       placement_target_right: { kind: sum }
       close_target_right: { kind: sum, params: { bias: $close_k * $close_xcom / 1 rad } }   # α̂ = stance hip angle − close_k·(XcoM − close_xcom)
+      close_width_right: { kind: sum, params: { bias: -$close_k * $stand_width / 1 rad } }   # hip X target = q ± close_k·(stand_width − foot width)
+      close_width_gain_right: { kind: gain, params: { k: $close_k * 1 m / 1 rad } }
       close_capture_right: { kind: gain, params: { k: -$close_k * 1 m / 1 rad } }
-      close_hip_x_right: { kind: feedback_reflex, params: { stiffness: $close_hip_x_k, damping: $close_hip_x_d } }   # closing step: the swing leg parallel to the stance leg (feet at hip width)
+      close_hip_x_right: { kind: feedback_reflex, params: { stiffness: $close_hip_x_k, damping: $close_hip_x_d } }   # closing step: the swing foot to hip width beside the stance foot
   left_leg: { template: b4lc_leg, params: {
       side: 1, l_pend: $l_pend, lat_gain: $lat_gain, lat_mid: $lat_mid,
       heel_on: $heel_on, heel_strike_hold: $heel_strike_hold,
@@ -376,6 +390,15 @@ connections:
   - robot.load_r -> walking_phase.loaded_right.u
   - robot.com_x_l -> walking_phase.neg_com_x_left.u
   - robot.com_x_r -> walking_phase.foot_gap.u
+  - left_leg.lat_balance_ankle.xcom -> walking_phase.xcom_inside_left.u
+  - right_leg.lat_balance_ankle.xcom -> walking_phase.xcom_inside_right.u
+  - robot.com_y_l -> walking_phase.neg_com_y_left.u
+  - walking_phase.neg_com_y_left.y -> walking_phase.foot_width.u
+  - robot.com_y_r -> walking_phase.foot_width.u
+  - walking_phase.foot_width.y -> walking_phase.half_width_left.u
+  - walking_phase.half_width_left.y -> left_leg.stand_mid.u
+  - walking_phase.foot_width.y -> walking_phase.half_width_right.u
+  - walking_phase.half_width_right.y -> right_leg.stand_mid.u
   - brain.stand.a -> walking_phase.stand.s
   - brain.stiffness_control.a -> walking_phase.stand.desire
   - brain.walking_initiation.a -> walking_phase.walking_initiation_right.s
@@ -519,11 +542,12 @@ connections:
   - lower_trunk.placement_close_left.y -> lower_trunk.placement_target_left.u
   - lower_trunk.placement_target_left.y -> lower_trunk.lock_hip_left.target
   - lower_trunk.placement_target_left.y -> lower_trunk.lock_zone_left.u
-  - walking_phase.closing_step.a -> lower_trunk.lat_foot_placem_left.i
-  - walking_phase.closing_step.a -> lower_trunk.hold_joint_pos_hip_x_left.i
   - left_leg.ph45.a -> lower_trunk.close_hip_x_left.s
   - lower_trunk.placement_walk_left.a -> lower_trunk.close_hip_x_left.i
-  - robot.q_r_hip_x -> lower_trunk.close_hip_x_left.target
+  - left_leg.q_hip_x.y -> lower_trunk.close_width_left.u
+  - walking_phase.foot_width.y -> lower_trunk.close_width_gain_left.u
+  - lower_trunk.close_width_gain_left.y -> lower_trunk.close_width_left.u
+  - lower_trunk.close_width_left.y -> lower_trunk.close_hip_x_left.target
   - left_leg.q_hip_x.y -> lower_trunk.close_hip_x_left.angle
   - left_leg.w_hip_x.y -> lower_trunk.close_hip_x_left.omega
   - lower_trunk.close_hip_x_left.tau -> left_leg.tau_hip_x.u
@@ -615,11 +639,12 @@ connections:
   - lower_trunk.placement_close_right.y -> lower_trunk.placement_target_right.u
   - lower_trunk.placement_target_right.y -> lower_trunk.lock_hip_right.target
   - lower_trunk.placement_target_right.y -> lower_trunk.lock_zone_right.u
-  - walking_phase.closing_step.a -> lower_trunk.lat_foot_placem_right.i
-  - walking_phase.closing_step.a -> lower_trunk.hold_joint_pos_hip_x_right.i
   - right_leg.ph45.a -> lower_trunk.close_hip_x_right.s
   - lower_trunk.placement_walk_right.a -> lower_trunk.close_hip_x_right.i
-  - robot.q_l_hip_x -> lower_trunk.close_hip_x_right.target
+  - right_leg.q_hip_x.y -> lower_trunk.close_width_right.u
+  - walking_phase.foot_width.y -> lower_trunk.close_width_gain_right.u
+  - lower_trunk.close_width_gain_right.y -> lower_trunk.close_width_right.u
+  - lower_trunk.close_width_right.y -> lower_trunk.close_hip_x_right.target
   - right_leg.q_hip_x.y -> lower_trunk.close_hip_x_right.angle
   - right_leg.w_hip_x.y -> lower_trunk.close_hip_x_right.omega
   - lower_trunk.close_hip_x_right.tau -> right_leg.tau_hip_x.u

@@ -85,6 +85,7 @@ templates:
       pelvis_pitch: { kind: sum }
       pelvis_roll: { kind: sum }
       v_cmd: { kind: sum }      # commanded walking speed (m/s)
+      stand_mid: { kind: sum }  # the feet's midpoint, left of this ankle (m)
       # --- joint torque sums (to the plant) ---
       tau_hip_y: { kind: sum }
       tau_hip_x: { kind: sum }
@@ -122,7 +123,12 @@ templates:
 
       # --- (PR) Lat. Balance Ankle: frontal XcoM over this ankle → ankle X (stand, phases 1 & 2) ---
       lat_balance_ankle: { kind: xcom_reflex, params: { length: $l_pend, gain: $lat_gain } }
-      lat_target: { kind: sum, params: { bias: -$side * $lat_mid / 1 m } }
+      lat_target: { kind: sum }
+      # the target: the midpoint between the feet — measured (stand_mid) while standing, so that
+      # a stance of any width (after Walking Termination's closing step) is centred; ∓lat_mid while walking
+      lat_mid_fixed: { kind: sum, params: { bias: -$side * $lat_mid / 1 m } }
+      lat_mid_walk: { kind: behavior, params: { stimulation: enabled } }
+      lat_mid_stand: { kind: behavior }
 
       # --- (R) Foot Contact: a percept, a = ι·contact, in phases 5 & 1 ---
       foot_contact: { kind: behavior }
@@ -222,6 +228,12 @@ templates:
       - com_y.y -> lat_balance_ankle.d
       - com_vy.y -> lat_balance_ankle.d_dot
       - walking_init.y -> lat_target.u
+      - lat_mid_fixed.y -> lat_mid_walk.u
+      - stand.a -> lat_mid_walk.i
+      - lat_mid_walk.y -> lat_target.u
+      - stand.a -> lat_mid_stand.s
+      - stand_mid.y -> lat_mid_stand.u
+      - lat_mid_stand.y -> lat_target.u
       - lat_target.y -> lat_balance_ankle.target
       - lat_balance_ankle.tau -> tau_ankle_x.u
       # Foot Contact, Heel Strike, Ankle Brake
