@@ -25,12 +25,12 @@ params:
   close_gap: 8 cm           # the feet count as side by side when the ankles are this close (sagittal)
   stand_load: 100 N         # and both feet carry at least this
   close_k: 1.09 rad/m       # closing step: the swing hip flexes this much further per m of XcoM ahead of close_xcom (1/leg length, 0.92 m)
-  close_xcom: 8 cm          # the XcoM ahead of the stance ankle that a foot set beside it leaves to Stand
+  close_xcom: 5 cm          # the XcoM ahead of the stance ankle that a foot set beside it leaves to Stand
   stand_xcom_margin: 2 cm   # Stand takes over only with the frontal XcoM this far inside both ankles (else one more closing step)
   stand_width: 17 cm        # closing step: the feet side by side at hip width (the hip spacing, as standing)
   close_hip_x_k: 400 N·m/rad  # closing step: the swing hip X follows the stance hip's angle (feet at hip width)
   close_hip_x_d: 20 N·m·s/rad
-  stand_floor: 0.3          # Stiffness Control: the Stand holders' share when Stand takes over from walking
+  stand_floor: 0.6          # Stiffness Control: the Stand holders' share when Stand takes over from walking
   stand_rise: 0.3 s         # Stiffness Control: time constant of the rise to full stiffness
   init_load: 0.9          # (by hand, on the outcome) initiation: the right foot's load share that starts the first step
   lat_shift: 8.5 cm         # initiation: lateral XcoM target shift onto the right foot
