@@ -34,6 +34,7 @@ f = lambda r, k: float(r[k])
 end = rows[-1]
 closing = next((f(r, 'time') for r in rows if f(r, 'walking_phase.closing_step.a') > 0.5), None)
 stand = next((f(r, 'time') for r in rows if f(r, 'time') > t and f(r, 'brain.stand.a') > 0.5), None)
+fell = next((f(r, 'time') for r in rows if f(r, 'robot.fallen') > 0.5), None)
 fallen = f(end, 'robot.fallen') > 0.5
 held = f(end, 'time') - stand if stand is not None else 0.0
 up = not fallen and stand is not None and held >= 10.0
@@ -43,7 +44,7 @@ v = math.hypot(f(end, 'robot.com_vx'), f(end, 'robot.com_vy'))
 c = f"{closing - t:.2f}" if closing is not None else "-"
 s = f"{stand - t:.2f}" if stand is not None else "-"
 print(f"stop {t:.3f} s: {'STANDS' if up else 'FELL' if fallen else 'NOT STANDING'}"
-      f" closing step +{c} s, Stand +{s} s (held {held:.1f} s);"
+      f" closing step +{c} s, Stand +{s} s" + (f", fell +{fell - t:.2f} s;" if fallen else f" (held {held:.1f} s);") +
       f" end: feet {gx*100:+.1f} cm ahead / {gy*100:.1f} cm apart, CoM speed {v*1000:.1f} mm/s,"
       f" loads {f(end, 'robot.load_l'):.0f}/{f(end, 'robot.load_r'):.0f} N")
 PY

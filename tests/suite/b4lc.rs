@@ -184,3 +184,72 @@ fn a_broken_copy_of_the_network_gives_located_errors() {
         assert!(shown.contains("b4lc.yaml:"), "{to}: not located\n{shown}");
     }
 }
+
+#[test]
+fn walking_termination_ends_standing_with_both_feet_loaded() {
+    // Walk from 1 s, set the Walking slider to 0 at 3 s (Walking Termination: slow down, a
+    // closing step beside the stance foot, then Stand), run to 8 s. Everything judged is
+    // measured by the plant in the physics world (scripts/b4lc_terminate.sh surveys stop times
+    // across the gait cycle). Measured from 3 s: Stand takes over at 4.92 s; the CoM then sways
+    // sideways between the feet, 0.21 m/s at most in 5–6 s, decaying.
+    let p = network();
+    let mut e = Executor::new(&p, &registry()).unwrap();
+    let slot = |path: &str| {
+        p.signal(path)
+            .unwrap_or_else(|| panic!("no signal `{path}`"))
+    };
+    let walking = p
+        .param("brain.walking.value")
+        .expect("the Walking slider is a bindable parameter");
+    let ticks = |s: f64| (s / p.dt).round() as u64;
+    for _ in 0..ticks(3.0) {
+        e.tick();
+    }
+    // It walks at the stop: Walking Cyclic active, Stand inhibited, and the CoM moving.
+    assert_eq!(e.get(slot("brain.walking_cyclic.a")), 1.0);
+    assert_eq!(e.get(slot("brain.stand.a")), 0.0);
+    assert!(e.get(slot("robot.com_vx")) > 0.5);
+    e.set(walking, 0.0);
+    let speed = |e: &Executor| {
+        e.get(slot("robot.com_vx"))
+            .hypot(e.get(slot("robot.com_vy")))
+    };
+    let (mut stand_at, mut early, mut late) = (None, 0.0f64, 0.0f64);
+    for k in 1..=ticks(5.0) {
+        e.tick();
+        let t = 3.0 + k as f64 * p.dt;
+        if stand_at.is_none() && e.get(slot("brain.stand.a")) > 0.5 {
+            stand_at = Some(t);
+        }
+        if (5.0..6.0).contains(&t) {
+            early = early.max(speed(&e));
+        }
+        if t >= 7.0 {
+            late = late.max(speed(&e));
+        }
+    }
+    let get = |path: &str| e.get(slot(path));
+    let (load_l, load_r) = (get("robot.load_l"), get("robot.load_r"));
+    let gap = get("robot.com_x_r") - get("robot.com_x_l"); // left ankle ahead of the right
+    let width = get("robot.com_y_r") - get("robot.com_y_l");
+    eprintln!(
+        "Stand from {stand_at:?} s; at 8 s: loads {load_l:.0}/{load_r:.0} N, feet {:.1} cm \
+         ahead / {:.1} cm apart; CoM speed max {:.0} mm/s in 5–6 s, {:.0} mm/s in 7–8 s",
+        gap * 100.0,
+        width * 100.0,
+        early * 1000.0,
+        late * 1000.0
+    );
+    let stand_at = stand_at.expect("Stand never took over");
+    assert!(stand_at < 6.0, "Stand only at {stand_at} s");
+    assert_eq!(get("robot.fallen"), 0.0);
+    assert_eq!(get("brain.walking_cyclic.a"), 0.0);
+    assert_eq!(get("brain.walking_termination.a"), 0.0);
+    // Both feet carry the body (m·g = 745.6 N), side by side, at about hip width.
+    assert!(load_l > 100.0 && load_r > 100.0, "loads {load_l}/{load_r}");
+    assert!((load_l + load_r - 745.6).abs() < 60.0, "loads {load_l}/{load_r}");
+    assert!(gap.abs() < 0.08, "feet {gap} m apart sagittally");
+    assert!(width > 0.08 && width < 0.3, "feet {width} m apart laterally");
+    // At rest but for the sideways sway, which decays.
+    assert!(early < 0.3 && late < 0.8 * early, "CoM speed {early} then {late} m/s");
+}
