@@ -26,6 +26,7 @@ params:
   stand_load: 100 N         # and both feet carry at least this
   close_k: 1.09 rad/m       # closing step: the swing hip flexes this much further per m of XcoM ahead of close_xcom (1/leg length, 0.92 m)
   close_xcom: 5 cm          # the XcoM ahead of the stance ankle that a foot set beside it leaves to Stand
+  stand_width_min: 12 cm    # and the feet at least this far apart sideways (narrower stances toppled sideways in Stand)
   stand_xcom_margin: 2 cm   # Stand takes over only with the frontal XcoM this far inside both ankles (else one more closing step)
   stand_width: 17 cm        # closing step: the feet side by side at hip width (the hip spacing, as standing)
   close_hip_x_k: 400 N·m/rad  # closing step: the swing hip X follows the stance hip's angle (feet at hip width)
@@ -173,6 +174,8 @@ modules:
       cyclic_stimulation: { kind: fusion_max, params: { inputs: 2, stimulation: enabled } }
       # the speed command the walking units see: v_cmd while Walk is active, 0 while terminating
       walking_speed: { kind: behavior, params: { stimulation: enabled } }
+      # once a termination has ended in Stand (latched): Stand then centres on the measured feet
+      terminated: { kind: sequence_stimulator, params: { stimulation: enabled } }
       # Stiffness Control: the Stand holders' stiffness follows Stand with a first-order lag from a
       # floor, so that Stand takes the walking posture over without a jump (1 while standing)
       stiffness_control: { kind: behavior }
@@ -248,6 +251,7 @@ modules:
       gap_below: { kind: sigmoid, params: { threshold: $close_gap / 1 m, slope: -200 } }
       xcom_inside_left: { kind: sigmoid, params: { threshold: -$stand_xcom_margin / 1 m, slope: -200 } }   # frontal XcoM right of the left ankle
       xcom_inside_right: { kind: sigmoid, params: { threshold: $stand_xcom_margin / 1 m, slope: 200 } }   # and left of the right ankle
+      wide_enough: { kind: sigmoid, params: { threshold: $stand_width_min / 1 m, slope: 200 } }
       together: { kind: product }
     connections:
       - left.phase -> right.other
@@ -269,6 +273,8 @@ modules:
       - gap_above.y -> together.u
       - gap_below.y -> together.u
       - xcom_inside_left.y -> together.u
+      - foot_width.y -> wide_enough.u
+      - wide_enough.y -> together.u
       - xcom_inside_right.y -> together.u
       - together.y -> feet_together.cond
   spinal_cord:              # "Reflexes Spinal Cord" (L430–L443)
@@ -397,6 +403,11 @@ connections:
   - robot.com_y_r -> walking_phase.foot_width.u
   - walking_phase.foot_width.y -> walking_phase.half_width_left.u
   - walking_phase.half_width_left.y -> left_leg.stand_mid.u
+  - { from: walking_phase.feet_together.a, to: brain.terminated.cond, delay: 1 }
+  - brain.terminated.a -> left_leg.lat_mid_walk.i
+  - brain.terminated.a -> left_leg.lat_mid_stand.s
+  - brain.terminated.a -> right_leg.lat_mid_walk.i
+  - brain.terminated.a -> right_leg.lat_mid_stand.s
   - walking_phase.foot_width.y -> walking_phase.half_width_right.u
   - walking_phase.half_width_right.y -> right_leg.stand_mid.u
   - brain.stand.a -> walking_phase.stand.s

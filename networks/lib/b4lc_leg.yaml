@@ -124,8 +124,9 @@ templates:
       # --- (PR) Lat. Balance Ankle: frontal XcoM over this ankle → ankle X (stand, phases 1 & 2) ---
       lat_balance_ankle: { kind: xcom_reflex, params: { length: $l_pend, gain: $lat_gain } }
       lat_target: { kind: sum }
-      # the target: the midpoint between the feet — measured (stand_mid) while standing, so that
-      # a stance of any width (after Walking Termination's closing step) is centred; ∓lat_mid while walking
+      # the target: the midpoint between the feet, ∓lat_mid (the stance the robot starts in); after a
+      # Walking Termination the measured one (stand_mid), so that a stance of any width is centred.
+      # The enclosing file stimulates lat_mid_stand and inhibits lat_mid_walk once it has terminated.
       lat_mid_fixed: { kind: sum, params: { bias: -$side * $lat_mid / 1 m } }
       lat_mid_walk: { kind: behavior, params: { stimulation: enabled } }
       lat_mid_stand: { kind: behavior }
@@ -229,9 +230,7 @@ templates:
       - com_vy.y -> lat_balance_ankle.d_dot
       - walking_init.y -> lat_target.u
       - lat_mid_fixed.y -> lat_mid_walk.u
-      - stand.a -> lat_mid_walk.i
       - lat_mid_walk.y -> lat_target.u
-      - stand.a -> lat_mid_stand.s
       - stand_mid.y -> lat_mid_stand.u
       - lat_mid_stand.y -> lat_target.u
       - lat_target.y -> lat_balance_ankle.target

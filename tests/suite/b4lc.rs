@@ -190,8 +190,8 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     // Walk from 1 s, set the Walking slider to 0 at 3 s (Walking Termination: slow down, a
     // closing step beside the stance foot, then Stand), run to 8 s. Everything judged is
     // measured by the plant in the physics world (scripts/b4lc_terminate.sh surveys stop times
-    // across the gait cycle). Measured from 3 s: Stand takes over at 4.92 s; the CoM then sways
-    // sideways between the feet, 0.21 m/s at most in 5–6 s, decaying.
+    // across the gait cycle). Measured from 3 s: Stand takes over at 5.60 s; the CoM then sways
+    // between the feet, at most 0.24 m/s in 6–7 s and 0.04 m/s in 7–8 s.
     let p = network();
     let mut e = Executor::new(&p, &registry()).unwrap();
     let slot = |path: &str| {
@@ -221,7 +221,7 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
         if stand_at.is_none() && e.get(slot("brain.stand.a")) > 0.5 {
             stand_at = Some(t);
         }
-        if (5.0..6.0).contains(&t) {
+        if (6.0..7.0).contains(&t) {
             early = early.max(speed(&e));
         }
         if t >= 7.0 {
@@ -234,7 +234,7 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     let width = get("robot.com_y_r") - get("robot.com_y_l");
     eprintln!(
         "Stand from {stand_at:?} s; at 8 s: loads {load_l:.0}/{load_r:.0} N, feet {:.1} cm \
-         ahead / {:.1} cm apart; CoM speed max {:.0} mm/s in 5–6 s, {:.0} mm/s in 7–8 s",
+         ahead / {:.1} cm apart; CoM speed max {:.0} mm/s in 6–7 s, {:.0} mm/s in 7–8 s",
         gap * 100.0,
         width * 100.0,
         early * 1000.0,
@@ -251,5 +251,5 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     assert!(gap.abs() < 0.08, "feet {gap} m apart sagittally");
     assert!(width > 0.08 && width < 0.3, "feet {width} m apart laterally");
     // At rest but for the sideways sway, which decays.
-    assert!(early < 0.3 && late < 0.8 * early, "CoM speed {early} then {late} m/s");
+    assert!(early < 0.3 && late < 0.6 * early, "CoM speed {early} then {late} m/s");
 }
