@@ -247,9 +247,18 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     assert_eq!(get("brain.walking_termination.a"), 0.0);
     // Both feet carry the body (m·g = 745.6 N), side by side, at about hip width.
     assert!(load_l > 100.0 && load_r > 100.0, "loads {load_l}/{load_r}");
-    assert!((load_l + load_r - 745.6).abs() < 60.0, "loads {load_l}/{load_r}");
+    assert!(
+        (load_l + load_r - 745.6).abs() < 60.0,
+        "loads {load_l}/{load_r}"
+    );
     assert!(gap.abs() < 0.08, "feet {gap} m apart sagittally");
-    assert!(width > 0.08 && width < 0.3, "feet {width} m apart laterally");
+    assert!(
+        width > 0.08 && width < 0.3,
+        "feet {width} m apart laterally"
+    );
     // At rest but for the sideways sway, which decays.
-    assert!(early < 0.3 && late < 0.6 * early, "CoM speed {early} then {late} m/s");
+    assert!(
+        early < 0.3 && late < 0.6 * early,
+        "CoM speed {early} then {late} m/s"
+    );
 }
