@@ -146,10 +146,10 @@ figures:
       - ylabel: hip X (rad)
         signals: [robot.q_l_hip_x, robot.q_r_hip_x]
   speed:
-    title: "B4LC: stand, walking initiation, cyclic walking — CoM speed and distance"
+    title: "B4LC: stand, walking initiation, cyclic walking, termination — CoM speed (walking_speed: the command the walking units see) and distance"
     panels:
       - ylabel: CoM speed (m/s)
-        signals: [robot.com_vx, robot.com_vy, brain.v_cmd.y]
+        signals: [robot.com_vx, robot.com_vy, brain.v_cmd.y, brain.walking_speed.y]
       - ylabel: distance (m)
         signals: [robot.distance]
       - ylabel: trunk and pelvis pitch (rad)
