@@ -9,17 +9,19 @@ doc: >
   Tw+/Tw− twist uCPGs, leg synergies, lunge/sway biases from postural control (row C = 0 in
   walking, §2.3.2), the paw-extension reflex on both flexors of a loaded leg, and every
   adaptive module on at once from the start: twist amplitude from 0, knee-flexor burst length
-  from ε (no cap), hip–knee phase from 0.5 period. The hip swing is small and fixed (5°). The
-  robot stands while the twist grows (~60 s), then the front feet step, then the hind feet,
-  and by ~150 s it trots: diagonals together, left and right alternating (docs/geo2.md). The
+  from ε (no cap), hip–knee phase from 0.5 period. The hip swing is small and fixed (5°), the
+  hip extensor's burst covers the stance (0.75 of the 1.2 Hz cycle). The robot stands while
+  the twist grows (~80 s), then all four feet begin to step, and from ~120 s it trots:
+  diagonals together, left and right alternating, the feet planted (docs/geo2.md). The
   control: `--set twist_rate=0 --set bl_step=0 --set ph_step=0` freezes every AM: no foot is
-  ever unloaded and the robot stands. Report: robot.walk_time (first time the forward speed
+  ever unloaded and the robot stands (its hips rock it in place). Report: robot.walk_time (first time the forward speed
   over 10 s reached 2 cm/s), robot.distance, robot.path, robot.speed (last 10 s), the footfall
   (robot.step_rate<i>, robot.unloaded<i>, robot.diagonal_lag_13/_24, robot.lateral_lag_front/
   _rear), robot.slide_per_distance, robot.falls; the adapted parameters in the probes.
 include: [lib/geo2_leg.yaml]
 params:
-  f: 1 Hz
+  f: 1.2 Hz           # stepping frequency: not in the seed; measured 0.8–1.3 Hz (docs/geo2.md)
+  he_bl: 0.75          # hip extensor burst: it ends after its leg's swing began, not under load
   hip_swing: 5 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
   bl_max: 1            # no cap: the burst-length AM settles the bursts (0.40–0.46)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
@@ -49,10 +51,10 @@ modules:
   posture: { kind: posture_control, params: { rates: [1 deg/s, 1 deg/s, 0.2 deg/s], limit: 20 deg } }
   body: { kind: body_bias }
   twist_gate: { kind: constant, params: { value: 0 } }   # "During walking, C=0" (§2.3.2)
-  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
   burst_length: { kind: window_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: window_probe, params: { window: 10 s } }
   twist_amplitude: { kind: window_probe, params: { window: 10 s } }

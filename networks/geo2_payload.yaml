@@ -6,11 +6,12 @@ duration: 600 s
 doc: >
   seed 002 §3.6: the walking experiment of geo2.yaml repeated with a 360 g weight on the front
   of the robot (about 25 % of its 1.25 kg), on from the start. Same report as geo2.yaml. The
-  same stages as without it, a trot with the diagonals 0.13–0.14 of a cycle apart, slower
-  (11 m in 600 s); the frozen network stands (docs/geo2.md).
+  same stages as without it, a trot with the diagonals 0.12 of a cycle apart, slower
+  (21 m in 600 s); the frozen network stands (docs/geo2.md).
 include: [lib/geo2_leg.yaml]
 params:
-  f: 1 Hz
+  f: 1.2 Hz           # stepping frequency: not in the seed; measured 0.8–1.3 Hz (docs/geo2.md)
+  he_bl: 0.75          # hip extensor burst: it ends after its leg's swing began, not under load
   hip_swing: 5 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
   bl_max: 1            # no cap: the burst-length AM settles the bursts (0.40–0.46)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
@@ -41,10 +42,10 @@ modules:
   body: { kind: body_bias }
   twist_gate: { kind: constant, params: { value: 0 } }   # "During walking, C=0" (§2.3.2)
   payload: { kind: constant, params: { value: 0.36 } }
-  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
-  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg1: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg2: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg3: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
+  leg4: { template: geo2_leg, params: { hip_amp: $hip_swing, hip_paw: 1, he_bl: $he_bl, bl_max: $bl_max, bl_step: $bl_step, ph_step: $ph_step } }
   burst_length: { kind: window_probe, params: { window: 10 s } }
   hip_knee_phase: { kind: window_probe, params: { window: 10 s } }
   twist_amplitude: { kind: window_probe, params: { window: 10 s } }

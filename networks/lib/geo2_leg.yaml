@@ -22,6 +22,7 @@ templates:
       f: 1 Hz                   # stepping frequency (a judgement call, docs/geo2.md)
       alpha: 8 Hz               # ARR coupling strength
       hip_amp: 8 deg            # hip swing amplitude A_HF = A_HE ("small fixed values", §3.5)
+      he_bl: 0.5                # hip extensor burst length (the stance part of the hip cycle)
       knee_amp: 30 deg          # knee flexion amplitude A_KF
       ke_amp: 0 deg             # knee extensor amplitude A_KE
       stance: 40 deg            # standing knee flexion (the hip gets half of it)
@@ -39,7 +40,7 @@ templates:
       fm_delay: 60 ms           # forward-model delay of the burst and phase AMs (docs/geo2.md)
     modules:
       hf: { kind: arr, params: { frequency: $f, alpha: [$alpha], amplitude: $hip_amp, burst_length: 0.5, softness: $softness } }
-      he: { kind: arr, params: { frequency: $f, alpha: [$alpha], delta: [180 deg], amplitude: $hip_amp, burst_length: 0.5, softness: $softness, initial_phase: 180 deg } }
+      he: { kind: arr, params: { frequency: $f, alpha: [$alpha], delta: [180 deg], amplitude: $hip_amp, burst_length: $he_bl, softness: $softness, initial_phase: 180 deg } }
       kf: { kind: arr, params: { frequency: $f, alpha: [$alpha], amplitude: $knee_amp, softness: $softness, initial_phase: $ph0 } }
       ke: { kind: arr, params: { frequency: $f, alpha: [$alpha], delta: [180 deg], amplitude: $ke_amp, burst_length: 0.5, softness: $softness } }
       he_neg: { kind: gain, params: { k: -1 } }

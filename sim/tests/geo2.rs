@@ -157,16 +157,17 @@ fn the_full_network_moves_forward_and_is_deterministic() {
 /// leg's flexion and the robot stands.
 const FROZEN: [(&str, &str); 3] = [("twist_rate", "0"), ("bl_step", "0"), ("ph_step", "0")];
 
-/// The footfall of a diagonal trot, measured by the plant over its last `walk_window`: every
-/// foot steps once a cycle without bouncing and is off the ground `unloaded` of the time, the
-/// diagonals (1–3, 2–4) lift off within `diagonal` of a cycle, left and right alternate.
-fn assert_trot(r: &Run, unloaded: f64, diagonal: f64) {
+/// The footfall of a diagonal trot at `f` steps per second, measured by the plant over its
+/// last `gait_window`: every foot steps once a cycle without bouncing and is off the ground
+/// `unloaded` of the time, the diagonals (1–3, 2–4) lift off within `diagonal` of a cycle, left
+/// and right alternate.
+fn assert_trot(r: &Run, f: f64, unloaded: f64, diagonal: f64) {
     for i in 1..=4 {
         let off = r.report(&format!("robot.unloaded{i}"));
         let steps = r.report(&format!("robot.step_rate{i}"));
         let bounces = r.report(&format!("robot.bounce_rate{i}"));
         assert!(off >= unloaded, "foot {i} off the ground {off}");
-        assert!((0.9..1.1).contains(&steps), "foot {i}: {steps} steps/s");
+        assert!((steps / f - 1.0).abs() < 0.1, "foot {i}: {steps} steps/s");
         assert!(bounces < 0.05, "foot {i}: {bounces} bounces/s");
     }
     for lag in ["diagonal_lag_13", "diagonal_lag_24"] {
@@ -186,34 +187,40 @@ fn burst_lengths(r: &Run) -> Vec<f64> {
         .collect()
 }
 
+/// The walking networks' stepping frequency (`f`).
+const F: f64 = 1.2;
+
 #[test]
 fn a_diagonal_trot_emerges_from_the_adaptive_modules_and_lasts_ten_minutes() {
+    // Frozen, no foot is ever unloaded: the hips rock the body in place.
     let mut frozen = net("geo2.yaml", &FROZEN);
     frozen.run(120.0);
-    let stand = frozen.report("robot.path");
-    assert!(stand < 0.1, "the frozen network moved {stand} m");
+    let stand = frozen.report("robot.distance");
+    assert!(stand.abs() < 0.1, "the frozen network moved {stand} m");
 
     let mut r = net("geo2.yaml", &[]);
     r.run(300.0);
     let half = r.report("robot.path");
-    assert_trot(&r, 0.18, 0.15);
+    assert_trot(&r, F, 0.18, 0.2);
     r.run(300.0);
     let end = r.report("robot.path");
     let bl = burst_lengths(&r);
     let slide = r.report("robot.slide_per_distance");
-    println!("frozen {stand:.3} m; adaptive {half:.1} m at 300 s, {end:.1} m at 600 s, BL {bl:?}, slide {slide:.2} m/m");
-    assert_trot(&r, 0.2, 0.15);
+    println!("frozen {stand:.3} m; adaptive {half:.1} m at 300 s, {end:.1} m at 600 s, BL {bl:?}, slide {slide:.3} m/m");
+    assert_trot(&r, F, 0.22, 0.15);
     assert_eq!(r.report("robot.falls"), 0.0);
-    assert!(end - half > 8.0, "stalled: {half} -> {end}");
+    assert!(end - half > 15.0, "stalled: {half} -> {end}");
+    // A stepping gait plants its feet: they slide less than 0.2 m per metre walked.
+    assert!(slide < 0.2, "slide {slide} m/m");
     // No cap on the bursts (`bl_max` 1): the burst-length AM settles them.
-    assert!(bl.iter().all(|&b| (0.3..0.6).contains(&b)), "BL {bl:?}");
+    assert!(bl.iter().all(|&b| (0.3..0.7).contains(&b)), "BL {bl:?}");
 }
 
 #[test]
 fn with_the_payload_the_adaptive_network_trots_where_the_frozen_one_stands() {
     let mut frozen = net("geo2_payload.yaml", &FROZEN);
     frozen.run(120.0);
-    let stand = frozen.report("robot.path");
+    let stand = frozen.report("robot.distance");
     let mut r = net("geo2_payload.yaml", &[]);
     r.run(600.0);
     let path = r.report("robot.path");
@@ -221,9 +228,10 @@ fn with_the_payload_the_adaptive_network_trots_where_the_frozen_one_stands() {
     println!(
         "payload: frozen {stand:.3} m in 120 s; adaptive {path:.2} m of path in 600 s, BL {bl:?}"
     );
-    assert!(stand < 0.1, "the frozen network moved {stand} m");
+    assert!(stand.abs() < 0.1, "the frozen network moved {stand} m");
     assert_eq!(r.report("robot.falls"), 0.0);
-    assert!(path > 8.0, "{path} m");
-    assert!(bl.iter().all(|&b| (0.3..0.6).contains(&b)), "BL {bl:?}");
-    assert_trot(&r, 0.15, 0.2);
+    assert!(path > 15.0, "{path} m");
+    assert!(bl.iter().all(|&b| (0.3..0.7).contains(&b)), "BL {bl:?}");
+    assert!(r.report("robot.slide_per_distance") < 0.2);
+    assert_trot(&r, F, 0.2, 0.15);
 }

@@ -87,7 +87,7 @@ pub(super) struct Track {
     pub(super) max_roll: f64,
     #[state]
     pub(super) max_twist: f64,
-    /// Per foot: share of time off the ground, exponential average over `walk_window`.
+    /// Per foot: share of time off the ground, exponential average over `gait_window`.
     #[state]
     pub(super) unloaded: [f64; 4],
     /// Per foot: distance its contact point slid over the ground while loaded (m).
@@ -119,7 +119,7 @@ pub(super) struct Steps {
     /// When each foot last left the ground (s; NaN before its first lift-off).
     #[state]
     pub(super) lifted_at: [f64; 4],
-    /// Steps and bounces per second, exponential averages over `walk_window`.
+    /// Steps and bounces per second, exponential averages over `gait_window`.
     #[state]
     pub(super) step_rate: [f64; 4],
     #[state]
@@ -131,7 +131,7 @@ pub(super) struct Steps {
     #[state]
     pub(super) cycle: f64,
     /// Per foot: mean unit vector of its lift-off phase in foot 1's cycle (cos, sin),
-    /// exponential average over `walk_window`.
+    /// exponential average over `gait_window`.
     #[state]
     pub(super) phase: [[f64; 2]; 4],
 }
@@ -299,11 +299,11 @@ impl Geo2 {
             }
             t.ring_pos = oldest;
         }
-        let window = self.walk_window;
+        let window = self.gait_window;
         for i in 0..4 {
             let st = &mut t.steps;
-            st.step_rate[i] *= self.unloaded_decay;
-            st.bounce_rate[i] *= self.unloaded_decay;
+            st.step_rate[i] *= self.gait_decay;
+            st.bounce_rate[i] *= self.gait_decay;
             match (self.was_contact[i], self.s.contact[i]) {
                 (true, false) => st.lifted_at[i] = self.time,
                 (false, true) => st.landed(i, self.time, window),
@@ -311,12 +311,12 @@ impl Geo2 {
             }
             self.was_contact[i] = self.s.contact[i];
             let off = if self.s.contact[i] { 0.0 } else { 1.0 };
-            t.unloaded[i] = off + (t.unloaded[i] - off) * self.unloaded_decay;
+            t.unloaded[i] = off + (t.unloaded[i] - off) * self.gait_decay;
             t.slid[i] += self.s.foot_slide[i] * self.tick_dt;
             t.slid_lat[i] += self.s.foot_slide_lat[i] * self.tick_dt;
         }
         let slide = self.s.foot_slide.iter().sum::<f64>() / 4.0;
-        t.slide_avg = slide + (t.slide_avg - slide) * self.unloaded_decay;
+        t.slide_avg = slide + (t.slide_avg - slide) * self.walk_decay;
         let (imb, front) = (self.s.imbalance, self.s.front_share);
         if imb.is_finite() {
             for w in &mut t.windows {

@@ -250,6 +250,10 @@ pub struct Geo2 {
     /// window of the speed and walking measure
     #[param(dim = Dim::TIME, default = 10.0, gt = 0.0, le = 3600.0)]
     walk_window: f64,
+    /// window of the footfall measures (unloaded shares, step and bounce rates, lift-off
+    /// phases): exponential averages; the gait drifts over minutes, so longer than the speed's
+    #[param(dim = Dim::TIME, default = 60.0, gt = 0.0, le = 3600.0)]
+    gait_window: f64,
     /// report the mean imbalance and front share over `window_length` before each of these
     /// times
     #[param(dim = Dim::TIME, default = vec![])]
@@ -267,7 +271,9 @@ pub struct Geo2 {
     /// Ticks between the walk window's samples of x.
     sample_every: u64,
     tick_dt: f64,
-    unloaded_decay: f64,
+    /// Per-tick decays of the averages over `walk_window` and `gait_window`.
+    walk_decay: f64,
+    gait_decay: f64,
     #[state]
     body: Body,
     /// What `output` writes, sensed at the end of the previous `update`.
@@ -360,7 +366,8 @@ impl Module for Geo2 {
         );
         self.tick_dt = b.dt;
         self.sample_every = sample_every;
-        self.unloaded_decay = (-b.dt / self.walk_window).exp();
+        self.walk_decay = (-b.dt / self.walk_window).exp();
+        self.gait_decay = (-b.dt / self.gait_window).exp();
         self.track = Track {
             ring: vec![0.0; samples + 1],
             windows,
@@ -511,7 +518,7 @@ impl Module for Geo2 {
             out("slide_per_distance", slid / t.path);
             out("lateral_slide_per_distance", slid_lat / t.path);
         }
-        // The footfall pattern over the last `walk_window`: when each foot lifts off in foot
+        // The footfall pattern over the last `gait_window`: when each foot lifts off in foot
         // 1's cycle. A trot: 1–3 and 2–4 together (lag 0), left and right half a cycle apart.
         let st = &t.steps;
         for i in 0..4 {
