@@ -47,7 +47,7 @@ pub struct Servo {
     pub c: f32,
 }
 
-/// The rapier world with GEO-II's ten bodies. Only the world is state; the handles and
+/// The rapier world with GEO-II's bodies (ten, or fourteen with padded paws). Only the world is state; the handles and
 /// constants are fixed when it is built.
 pub struct Body {
     pub world: PhysicsWorld,

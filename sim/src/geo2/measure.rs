@@ -137,8 +137,8 @@ pub(super) struct Steps {
 }
 
 impl Steps {
-    /// A foot landed at `now` after lifting at `lifted_at`; `decay` is the per-tick decay of
-    /// the rates, `window` their time constant.
+    /// Foot `i` landed at `now` after lifting at `lifted_at[i]`: a step or a bounce; `window`
+    /// is the averages' time constant (the rates decay per tick in `bookkeeping`).
     pub(super) fn landed(&mut self, i: usize, now: f64, window: f64) {
         let lift = self.lifted_at[i];
         if lift.is_nan() {
@@ -234,8 +234,8 @@ impl Geo2 {
         let axis = bf.translation() - br.translation();
         self.s.heading = (axis.y as f64).atan2(axis.x as f64);
         // Foot sliding: a walking foot stands still while it carries weight, a dragged foot
-        // slides. The contact point is the bottom of the ball; its velocity includes the
-        // shank's rotation, so a foot rolling over the ground does not count as sliding.
+        // slides. The contact point is the bottom of the ball; its velocity includes the foot
+        // body's rotation, so a foot rolling over the ground does not count as sliding.
         for i in 0..4 {
             self.s.foot_slide[i] = 0.0;
             self.s.foot_slide_lat[i] = 0.0;

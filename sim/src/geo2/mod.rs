@@ -4,12 +4,12 @@
 //! Fourteen rigid bodies: a front and a rear body half joined by a three-degree-of-freedom spine
 //! (a spherical joint whose twist, pitch and yaw axes are servo-driven), and per leg a thigh, a
 //! shank and a ball foot on a sprung, damped pad along the shank (`paw_stiffness` 0: the ball
-//! is rigid on the shank and there are ten). Hips and knees are revolute joints in the sagittal plane. Every joint
-//! is a model-aircraft position servo: a rapier joint motor in position mode, force-based, with a
-//! stiffness (the servo's proportional band), a damping (its no-load speed) and a torque limit
-//! (its stall torque), all solved inside the constraint solver. Each foot has a pressure sensor:
-//! the normal contact force of the foot–ground pair, from the solver's impulses, averaged over the
-//! tick (not rapier's "touching" flag); `contact<i>` thresholds it with hysteresis. A gyroscope on
+//! is rigid on the shank and there are ten). Hips and knees are revolute joints in the sagittal
+//! plane. Every joint is a model-aircraft position servo: a rapier joint motor in position mode,
+//! force-based, with a stiffness (the servo's proportional band), a damping (its no-load speed)
+//! and a torque limit (its stall torque), all solved inside the constraint solver. Each foot has a
+//! pressure sensor: the normal contact force of the foot–ground pair, from the solver's impulses,
+//! averaged over the tick (not rapier's "touching" flag); `contact<i>` thresholds it with hysteresis. A gyroscope on
 //! the body gives roll (mean of the two halves) and roll rate.
 //!
 //! Legs are numbered as in seed 002 (§2.4.1, figure 4): 1 front-left, 2 front-right, 3 rear-right,
@@ -70,9 +70,9 @@ use servo::{SPINE_DAMPING, SPINE_STALL, SPINE_STIFFNESS, STALL};
 /// GEO-II quadruped (seed 002 §3.1): 1.25 kg, front and rear body halves joined by a
 /// servo-driven 3-DOF spine (twist, pitch, yaw), four legs with hip and knee position
 /// servos (rapier motors: stiffness, damping, stall torque), ball feet on compliant pads with
-/// force-measured pressure sensors, a roll gyroscope. Legs 1 front-left, 2 front-right, 3 rear-right,
-/// 4 rear-left. Hip + = foot forward, knee + = flexed, twist + = front half left side up
-/// (unloads feet 1 and 3). Inputs are servo position commands; `payload` (kg) loads the
+/// force-measured pressure sensors, a roll gyroscope. Legs 1 front-left, 2 front-right,
+/// 3 rear-right, 4 rear-left. Hip + = foot forward, knee + = flexed, twist + = front half left
+/// side up (unloads feet 1 and 3). Inputs are servo position commands; `payload` (kg) loads the
 /// front half. Report: distance, path length, heading and speed from the body's
 /// displacement, time until walking, falls, how far the loaded feet slid, foot-force
 /// imbalance in the `windows`.
