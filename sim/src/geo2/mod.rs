@@ -9,8 +9,8 @@
 //! force-based, with a stiffness (the servo's proportional band), a damping (its no-load speed)
 //! and a torque limit (its stall torque), all solved inside the constraint solver. Each foot has a
 //! pressure sensor: the normal contact force of the foot–ground pair, from the solver's impulses,
-//! averaged over the tick (not rapier's "touching" flag); `contact<i>` thresholds it with hysteresis. A gyroscope on
-//! the body gives roll (mean of the two halves) and roll rate.
+//! averaged over the tick (not rapier's "touching" flag); `contact<i>` thresholds it with
+//! hysteresis. A gyroscope on the body gives roll (mean of the two halves) and roll rate.
 //!
 //! Legs are numbered as in seed 002 (§2.4.1, figure 4): 1 front-left, 2 front-right, 3 rear-right,
 //! 4 rear-left, so 1–3 and 2–4 are the diagonals. World frame: x forward, y left, z up, ground at
