@@ -58,11 +58,11 @@ def main(argv):
         a, b, r2 = fit(xs, ys)
         if as_yaml:
             sign = "-" if b < 0 else "+"
-            print(f'  {name}: "{a:.2f} {unit} {sign} {abs(b):.2f} {unit} * $v_cmd"'
+            print(f'  {name}: "{a:.5g} {unit} {sign} {abs(b):.5g} {unit} * $v_cmd"'
                   f"   # least-squares fit over v_cmd {', '.join(f'{v:g}' for v in xs)}: R² {r2:.2f}")
         else:
-            print(f"| `{name}` ({unit}) | " + " | ".join(f"{y:.1f}" for y in ys)
-                  + f" | {a:.1f} | {b:+.1f} | {r2:.2f} |")
+            print(f"| `{name}` ({unit}) | " + " | ".join(f"{y:.4g}" for y in ys)
+                  + f" | {a:.4g} | {b:+.4g} | {r2:.2f} |")
 
 
 if __name__ == "__main__":

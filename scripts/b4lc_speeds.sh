@@ -2,14 +2,18 @@
 # Issue 16, result 2: PSO of B4LC's motor patterns at several commanded walking speeds, one PSO
 # per speed (seed 000: "Various Speed Locomotion", T1–T3 of Leg Propel and Active Hip Swing
 # searched per velocity, then a linear least-squares fit of each parameter against speed).
-# The 12 parameters: amplitude, T1, T2, T3 of Leg Propel, Lift Leg (the seed's Active Hip Swing)
-# and Weight Acceptance, both legs sharing them (docs/b4lc.md, "Speed range").
+# The parameters (docs/b4lc.md, "Speed range"), both legs sharing them: amplitude, T1, T2, T3 of
+# Leg Propel, Lift Leg (the seed's Active Hip Swing) and Weight Acceptance (12), and with
+# PARAMS=18 (the default) six more that set the step at a speed: psi0, place_kv, place_kd (swing
+# foot placement), fv_gain (Forward Velocity), propel_com (when Leg Propel starts), trunk_lean.
+# PARAMS=12 searches the motor patterns alone (measured: not enough at 1.625 m/s).
 # Objective (minimised), the result-1 terms plus the mean-speed term, each normalised on the
 # hand-tuned network at 1 m/s (scripts/b4lc_objective22.txt); V_ref = v_cmd (robot.v_ref is
 # wired to the speed command), so speed_sq_error and speed_dev_pct measure the tracking of the
 # commanded speed. A fall fails the rollout; fewer than MIN_STEPS steps breaks a constraint.
 #   bash scripts/b4lc_speeds.sh [PARTICLES] [ITERATIONS] [SEED] [SPEEDS…]
-# writes out/b4lc/speeds/v<V>/ (log, best.yaml) and docs/b4lc/speeds_v<V>.yaml; then
+# writes out/b4lc/speeds/v<V>/ (log, best.yaml) and docs/b4lc/speeds_v<V>.yaml (PARAMS=12:
+# out/b4lc/speeds12/, docs/b4lc/speeds12_v<V>.yaml); then
 #   python3 scripts/b4lc_speed_fit.py docs/b4lc/speeds_v*.yaml
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,8 +27,18 @@ spinet=${SPINET:-target/release/spinet}
 duration=${DURATION:-16s}
 min_steps=${MIN_STEPS:-35}
 objective=${OBJECTIVE:-"$(cat scripts/b4lc_objective22.txt)"}
+nparams=${PARAMS:-18}
+extra=()
+tag=speeds
+if [ "$nparams" = 18 ]; then
+  extra=(--param "psi0=0 rad:0.3 rad" --param "place_kv=0.1 rad·s/m:0.4 rad·s/m"
+    --param "place_kd=0.1 rad/m:0.7 rad/m" --param "fv_gain=-300 N:-40 N"
+    --param "propel_com=0 cm:9 cm" --param "trunk_lean=-0.15 rad:0.05 rad")
+else
+  tag=speeds$nparams
+fi
 for v in "${speeds[@]}"; do
-  out=out/b4lc/speeds/v$v
+  out=out/b4lc/$tag/v$v
   # ranges: result 1's widened downwards (T's) and upwards (amplitudes) for the speed range,
   # the T's of each pattern kept ordered by disjoint ranges
   nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso --set "v_cmd=$v" \
@@ -33,10 +47,10 @@ for v in "${speeds[@]}"; do
     --param "lift_amp=-140 N·m:-60 N·m" --param "lift_t1=20 ms:90 ms" \
     --param "lift_t2=100 ms:245 ms" --param "lift_t3=250 ms:400 ms" \
     --param "wa_amp=-40 N·m:-5 N·m" --param "wa_t1=20 ms:70 ms" \
-    --param "wa_t2=75 ms:140 ms" --param "wa_t3=145 ms:260 ms" \
+    --param "wa_t2=75 ms:140 ms" --param "wa_t3=145 ms:260 ms" "${extra[@]}" \
     --minimize "$objective" \
     --constraint "robot.steps>=$min_steps" \
     --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
     --jobs 2 --out "$out"
-  cp "$out/best.yaml" "docs/b4lc/speeds_v$v.yaml"
+  cp "$out/best.yaml" "docs/b4lc/${tag}_v$v.yaml"
 done

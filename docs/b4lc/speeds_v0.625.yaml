@@ -1,13 +1,19 @@
-# spinet optimize networks/b4lc.yaml: min 1.594e-4*robot.ankle_torque_cycle + 8.207e-5*robot.hip_torque_cycle + 1.3750*robot.xcom_path_cycle + 59.86*robot.speed_sq_error + 0.8059*robot.speed_dev_pct = 3.97141 after 14 iterations of 16 particles (PSO)
-propel_amp: 37.58517731566976 N·m
-propel_t1: 202.97065129397183 ms
-propel_t2: 320.2091376747043 ms
-propel_t3: 432.5577865427705 ms
-lift_amp: -90.25485985946932 N·m
-lift_t1: 79.57012457854947 ms
+# spinet optimize networks/b4lc.yaml: min 1.594e-4*robot.ankle_torque_cycle + 8.207e-5*robot.hip_torque_cycle + 1.3750*robot.xcom_path_cycle + 59.86*robot.speed_sq_error + 0.8059*robot.speed_dev_pct = 3.028017 after 14 iterations of 20 particles (PSO)
+propel_amp: 30.164090208582447 N·m
+propel_t1: 242.54907137736546 ms
+propel_t2: 302.18930640512093 ms
+propel_t3: 417.80141803569114 ms
+lift_amp: -96.11534964068993 N·m
+lift_t1: 77.27973556406272 ms
 lift_t2: 100.0 ms
-lift_t3: 334.781766370955 ms
-wa_amp: -6.423425368400501 N·m
-wa_t1: 26.30712937825581 ms
-wa_t2: 104.40624946405896 ms
-wa_t3: 191.91042211404076 ms
+lift_t3: 400.0 ms
+wa_amp: -5.46372174492711 N·m
+wa_t1: 52.133863372294655 ms
+wa_t2: 105.52911983877244 ms
+wa_t3: 164.7529891340898 ms
+psi0: 0.22454372347149595 rad
+place_kv: 0.2679266289680472 rad·s/m
+place_kd: 0.5791416214422208 rad/m
+fv_gain: -126.18519119518825 N
+propel_com: 3.2844596499780163 cm
+trunk_lean: 0.05 rad
