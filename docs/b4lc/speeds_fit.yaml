@@ -1,19 +1,19 @@
 # least-squares fit of each parameter against v_cmd over docs/b4lc/speeds_v*.yaml (scripts/b4lc_speed_fit.py --yaml)
-propel_amp: "32.997 N·m + 0.30143 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
-propel_t1: "290.37 ms - 94.492 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.59
-propel_t2: "330.57 ms - 37.33 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.77
-propel_t3: "449.66 ms + 4.8296 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
-lift_amp: "-73.579 N·m - 28.055 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.53
-lift_t1: "70.61 ms - 3.326 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
-lift_t2: "143.45 ms + 26.002 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.02
-lift_t3: "375.21 ms - 44.414 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.11
-wa_amp: "-21.294 N·m + 7.0042 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.06
-wa_t1: "43.5 ms - 1.57 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
-wa_t2: "106.29 ms - 7.787 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.16
-wa_t3: "193.56 ms + 6.3263 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.01
-psi0: "0.29734 rad - 0.14493 rad * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.91
-place_kv: "0.2367 rad·s/m - 0.053494 rad·s/m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.08
-place_kd: "0.74237 rad/m - 0.24502 rad/m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.26
-fv_gain: "-296.38 N + 128.79 N * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.25
-propel_com: "3.5213 cm + 2.597 cm * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.20
-trunk_lean: "0.093067 rad - 0.08807 rad * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.70
+propel_amp: "28.21 N·m + 5.3838 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.08
+propel_t1: "281.51 ms - 83.225 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.52
+propel_t2: "302.69 ms - 19.565 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.15
+propel_t3: "462.89 ms - 4.7468 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.00
+lift_amp: "-84.761 N·m - 23.978 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.30
+lift_t1: "42.799 ms + 19.696 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.08
+lift_t2: "141.34 ms + 22.75 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.02
+lift_t3: "353.58 ms - 31.038 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.06
+wa_amp: "-21.085 N·m + 2.8769 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.00
+wa_t1: "29.76 ms + 6.5466 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.03
+wa_t2: "95.273 ms + 4.5958 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.01
+wa_t3: "209.78 ms - 13.626 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.02
+psi0: "0.1997 rad - 0.099173 rad * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.20
+place_kv: "0.29011 rad·s/m - 0.081075 rad·s/m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.16
+place_kd: "0.73786 rad/m - 0.23863 rad/m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.29
+fv_gain: "-304.49 N + 134.11 N * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.26
+propel_com: "3.9732 cm + 2.2131 cm * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.16
+trunk_lean: "0.067881 rad - 0.071819 rad * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.75, 0.875, 1, 1.125, 1.25, 1.375, 1.625: R² 0.34

@@ -1,0 +1,19 @@
+# least-squares fit of each parameter against v_cmd over docs/b4lc/speeds_v*.yaml (scripts/b4lc_speed_fit.py --yaml)
+propel_amp: "32.997 N·m + 0.30143 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
+propel_t1: "290.37 ms - 94.492 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.59
+propel_t2: "330.57 ms - 37.33 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.77
+propel_t3: "449.66 ms + 4.8296 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
+lift_amp: "-73.579 N·m - 28.055 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.53
+lift_t1: "70.61 ms - 3.326 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
+lift_t2: "143.45 ms + 26.002 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.02
+lift_t3: "375.21 ms - 44.414 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.11
+wa_amp: "-21.294 N·m + 7.0042 N·m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.06
+wa_t1: "43.5 ms - 1.57 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.00
+wa_t2: "106.29 ms - 7.787 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.16
+wa_t3: "193.56 ms + 6.3263 ms * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.01
+psi0: "0.29734 rad - 0.14493 rad * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.91
+place_kv: "0.2367 rad·s/m - 0.053494 rad·s/m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.08
+place_kd: "0.74237 rad/m - 0.24502 rad/m * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.26
+fv_gain: "-296.38 N + 128.79 N * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.25
+propel_com: "3.5213 cm + 2.597 cm * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.20
+trunk_lean: "0.093067 rad - 0.08807 rad * $v_cmd"   # least-squares fit over v_cmd 0.625, 0.875, 1.125, 1.375, 1.625: R² 0.70
