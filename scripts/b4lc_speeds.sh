@@ -13,7 +13,7 @@
 # commanded speed. A fall fails the rollout; fewer than MIN_STEPS steps breaks a constraint.
 #   bash scripts/b4lc_speeds.sh [PARTICLES] [ITERATIONS] [SEED] [SPEEDS…]
 # writes out/b4lc/speeds/v<V>/ (log, best.yaml) and docs/b4lc/speeds_v<V>.yaml (PARAMS=12:
-# out/b4lc/speeds12/, docs/b4lc/speeds12_v<V>.yaml); then
+# out/b4lc/speeds12/, docs/b4lc/speeds/speeds12_v<V>.yaml); then
 #   python3 scripts/b4lc_speed_fit.py docs/b4lc/speeds_v*.yaml
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,12 +30,14 @@ objective=${OBJECTIVE:-"$(cat scripts/b4lc_objective22.txt)"}
 nparams=${PARAMS:-18}
 extra=()
 tag=speeds
+dest=docs/b4lc
 if [ "$nparams" = 18 ]; then
   extra=(--param "psi0=0 rad:0.3 rad" --param "place_kv=0.1 rad·s/m:0.4 rad·s/m"
     --param "place_kd=0.1 rad/m:0.7 rad/m" --param "fv_gain=-300 N:-40 N"
     --param "propel_com=0 cm:9 cm" --param "trunk_lean=-0.15 rad:0.05 rad")
 else
   tag=speeds$nparams
+  dest=docs/b4lc/speeds
 fi
 for v in "${speeds[@]}"; do
   out=out/b4lc/$tag/v$v
@@ -52,5 +54,5 @@ for v in "${speeds[@]}"; do
     --constraint "robot.steps>=$min_steps" \
     --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
     --jobs 2 --out "$out"
-  cp "$out/best.yaml" "docs/b4lc/${tag}_v$v.yaml"
+  cp "$out/best.yaml" "$dest/${tag}_v$v.yaml"
 done
