@@ -20,10 +20,10 @@ doc: >
   _rear), robot.slide_per_distance, robot.falls; the adapted parameters in the probes.
 include: [lib/geo2_leg.yaml]
 params:
-  f: 1.2 Hz           # stepping frequency: not in the seed; measured 0.8–1.3 Hz (docs/geo2.md)
+  f: 1.2 Hz           # stepping frequency: not in the seed; a grid of 1.0–1.3 Hz (docs/geo2.md)
   he_bl: 0.75          # hip extensor burst: it ends after its leg's swing began, not under load
   hip_swing: 5 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
-  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.40–0.46)
+  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.39–0.53)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
   bl_step: 0.02        # β of the burst-length AM; 0 freezes BL at ε
   ph_step: 2 deg       # β of the hip–knee phase AM; 0 freezes Ph at 0.5 period

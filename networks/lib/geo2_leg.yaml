@@ -31,7 +31,7 @@ templates:
       hip_paw: 0                # 1: the paw reflex inhibits the hip flexor too (docs/geo2.md)
       bl0: 0.01                 # BL(0) = ε
       bl_step: 0.02             # β of the burst-length AM: ΔBL per burst
-      bl_max: 0.6               # longest flexion burst: the leg stands at least ~half the cycle (docs/geo2.md)
+      bl_max: 0.6               # longest flexion burst: it leaves ≥ ~40 % of the cycle for stance (docs/geo2.md)
       bl_th: 1.5                # τ_bl (N)
       bl_td: 0.02 s             # weight of Ṡ_f
       ph0: 180 deg              # Ph(0) = 0.5 of a period
