@@ -22,7 +22,7 @@ include: [lib/geo2_leg.yaml]
 params:
   f: 1.2 Hz           # stepping frequency: not in the seed; a grid of 1.0–1.3 Hz (docs/geo2.md)
   he_bl: 0.75          # hip extensor burst: it ends after its leg's swing began, not under load
-  hip_swing: 5 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
+  hip_swing: 4 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
   bl_max: 1            # no cap: the burst-length AM settles the bursts (0.39–0.53)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
   bl_step: 0.02        # β of the burst-length AM; 0 freezes BL at ε

@@ -27,7 +27,7 @@ templates:
       ke_amp: 0 deg             # knee extensor amplitude A_KE
       stance: 40 deg            # standing knee flexion (the hip gets half of it)
       softness: 0.15            # trapezoid ramps, fraction of the period
-      paw_th: 1.0               # paw-extension threshold τ_i (N)
+      paw_th: 1.6               # paw-extension threshold τ_i (N): a leg bears weight above about half its 3 N share (docs/geo2.md)
       hip_paw: 0                # 1: the paw reflex inhibits the hip flexor too (docs/geo2.md)
       bl0: 0.01                 # BL(0) = ε
       bl_step: 0.02             # β of the burst-length AM: ΔBL per burst

@@ -198,20 +198,24 @@ fn a_diagonal_trot_emerges_from_the_adaptive_modules_and_lasts_ten_minutes() {
     let stand = frozen.report("robot.distance");
     assert!(stand.abs() < 0.1, "the frozen network moved {stand} m");
 
-    let mut r = net("geo2.yaml", &[]);
+    // The footfall over the last half minute: at 300 s the plant's default 60 s average still
+    // carries the first steps (foot 2: 0.248 with it, 0.259 with 30 s).
+    let mut r = net("geo2.yaml", &[("robot.gait_window", "30 s")]);
     r.run(300.0);
     let half = r.report("robot.path");
-    assert_trot(&r, F, 0.18, 0.2);
+    // Within five minutes the trot has its final shape: every foot off the ground a quarter
+    // of the cycle, the diagonals lift together.
+    assert_trot(&r, F, 0.25, 0.1);
     r.run(300.0);
     let end = r.report("robot.path");
     let bl = burst_lengths(&r);
     let slide = r.report("robot.slide_per_distance");
     println!("frozen {stand:.3} m; adaptive {half:.1} m at 300 s, {end:.1} m at 600 s, BL {bl:?}, slide {slide:.3} m/m");
-    assert_trot(&r, F, 0.22, 0.15);
+    assert_trot(&r, F, 0.25, 0.1);
     assert_eq!(r.report("robot.falls"), 0.0);
-    assert!(end - half > 15.0, "stalled: {half} -> {end}");
-    // A stepping gait plants its feet: they slide less than 0.2 m per metre walked.
-    assert!(slide < 0.2, "slide {slide} m/m");
+    assert!(end - half > 12.0, "stalled: {half} -> {end}");
+    // A stepping gait plants its feet: they slide less than 0.1 m per metre walked.
+    assert!(slide < 0.1, "slide {slide} m/m");
     // No cap on the bursts (`bl_max` 1): the burst-length AM settles them.
     assert!(bl.iter().all(|&b| (0.3..0.7).contains(&b)), "BL {bl:?}");
 }
