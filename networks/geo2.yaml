@@ -9,10 +9,11 @@ doc: >
   Tw+/Tw− twist uCPGs, leg synergies, lunge/sway biases from postural control (row C = 0 in
   walking, §2.3.2), the paw-extension reflex on both flexors of a loaded leg, and every
   adaptive module on at once from the start: twist amplitude from 0, knee-flexor burst length
-  from ε (no cap), hip–knee phase from 0.5 period. The hip swing is small and fixed (5°), the
-  hip extensor's burst covers the stance (0.75 of the 1.2 Hz cycle). The robot stands while
-  the twist grows (~80 s), then all four feet begin to step, and from ~120 s it trots:
-  diagonals together, left and right alternating, the feet planted (docs/geo2.md). The
+  from ε (no cap), hip–knee phase from 0.5 period. The hip swing is small and fixed (4°), the
+  hip extensor's burst covers the stance (0.75 of the 1.2 Hz cycle), the paw reflex lets go
+  of a leg below 1.6 N. The robot stands while the twist grows (~60 s), all four feet step
+  every cycle from ~90 s, and from ~150 s it trots: every foot off the ground 26–28 % of the
+  cycle, diagonals together, left and right alternating, the feet planted (docs/geo2.md). The
   control: `--set twist_rate=0 --set bl_step=0 --set ph_step=0` freezes every AM: no foot is
   ever unloaded and the robot stands (its hips rock it in place). Report: robot.walk_time (first time the forward speed
   over 10 s reached 2 cm/s), robot.distance, robot.path, robot.speed (last 10 s), the footfall
@@ -23,7 +24,7 @@ params:
   f: 1.2 Hz           # stepping frequency: not in the seed; a grid of 1.0–1.3 Hz (docs/geo2.md)
   he_bl: 0.75          # hip extensor burst: it ends after its leg's swing began, not under load
   hip_swing: 4 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
-  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.39–0.53)
+  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.38–0.45)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
   bl_step: 0.02        # β of the burst-length AM; 0 freezes BL at ε
   ph_step: 2 deg       # β of the hip–knee phase AM; 0 freezes Ph at 0.5 period

@@ -7,14 +7,14 @@ doc: >
   seed 002 §3.6: the walking experiment of geo2.yaml repeated with a 360 g weight on the front
   of the robot (about 25 % of its 1.25 kg), on from the start. Same report as geo2.yaml. The
   same stages as without it but later: the feet begin to lift at ~180 s, step every cycle
-  from ~300 s, and then trot with the diagonals 0.12 of a cycle apart (21 m in 600 s); the
-  frozen network stands (docs/geo2.md).
+  from ~300 s, and trot from ~360 s with the diagonals 0.10 of a cycle apart (17.6 m of path
+  in 600 s); the frozen network stands (docs/geo2.md).
 include: [lib/geo2_leg.yaml]
 params:
   f: 1.2 Hz           # stepping frequency: not in the seed; a grid of 1.0–1.3 Hz (docs/geo2.md)
   he_bl: 0.75          # hip extensor burst: it ends after its leg's swing began, not under load
   hip_swing: 4 deg     # A_HF = A_HE: "small fixed values" (§3.5); docs/geo2.md
-  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.39–0.53)
+  bl_max: 1            # no cap: the burst-length AM settles the bursts (0.38–0.45)
   twist_rate: 0.15 deg/s  # k of the twist AM; 0 freezes A± at 0
   bl_step: 0.02        # β of the burst-length AM; 0 freezes BL at ε
   ph_step: 2 deg       # β of the hip–knee phase AM; 0 freezes Ph at 0.5 period
