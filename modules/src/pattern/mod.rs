@@ -39,6 +39,12 @@ pub fn profile(t: f64, t1: f64, t2: f64, t3: f64) -> f64 {
 /// on [T2, T3]. T1, T2, T3 are times from the trigger (T1 start of the maximum, T2 its end,
 /// T3 the end). Activity a = ι while playing, else 0 (so the torque follows ι); r = 1
 /// while playing. It re-triggers only after ι has fallen to `trigger` or below.
+///
+/// T1–T3 are bindable, so a signal (a speed command through a fit) can retime the pattern
+/// while running; each run plays the times read at its trigger, so a change mid-run never
+/// cuts or stretches the profile that is playing. Driven times are put in order there
+/// (T1 ≥ 0, T2 ≥ T1, T3 ≥ T2); the network's values must be ordered already (checked when it
+/// is built, a driven time by its default).
 #[derive(Kind)]
 #[kind(name = "motor_pattern", family = "pattern", behavior, stateful)]
 pub struct MotorPattern {
@@ -49,14 +55,14 @@ pub struct MotorPattern {
     #[param(dim = Dim::TORQUE, default = 1.0, bindable)]
     amplitude: Slot,
     /// T1: time of reaching the maximum
-    #[param(dim = Dim::TIME, default = 0.1, ge = 0.0)]
-    t1: f64,
+    #[param(dim = Dim::TIME, default = 0.1, ge = 0.0, bindable)]
+    t1: Slot,
     /// T2: end of the maximum
-    #[param(dim = Dim::TIME, default = 0.2)]
-    t2: f64,
+    #[param(dim = Dim::TIME, default = 0.2, bindable)]
+    t2: Slot,
     /// T3: end of the pattern
-    #[param(dim = Dim::TIME, default = 0.3)]
-    t3: f64,
+    #[param(dim = Dim::TIME, default = 0.3, bindable)]
+    t3: Slot,
     /// ι level whose upward crossing starts the pattern
     #[param(default = 0.0, ge = 0.0, lt = 1.0)]
     trigger: f64,
@@ -71,6 +77,9 @@ pub struct MotorPattern {
     was_above: bool,
     #[state]
     runs: u64,
+    /// T1, T2, T3 of the run playing, read at its trigger.
+    #[state]
+    times: [f64; 3],
     /// Playing in this tick's output.
     run: bool,
     /// Ticks since the trigger, in this tick's output.
@@ -92,7 +101,7 @@ impl MotorPattern {
 
 impl Behavior for MotorPattern {
     fn init(&mut self, b: &Build) -> Result<(), BuildError> {
-        let (t1, t2, t3) = (self.t1, self.t2, self.t3);
+        let [t1, t2, t3] = ["t1", "t2", "t3"].map(|n| b.number(n).unwrap_or(f64::NAN));
         if !(t1 <= t2 && t2 <= t3) {
             let param = if t1 > t2 { "t2" } else { "t3" };
             return Err(b.param_error(
@@ -102,8 +111,14 @@ impl Behavior for MotorPattern {
         }
         Ok(())
     }
-    fn activity(&mut self, _s: &Signals, iota: f64) -> f64 {
+    fn activity(&mut self, s: &Signals, iota: f64) -> f64 {
         (self.run, self.n_now) = self.now(iota);
+        if self.run && !self.running {
+            // A new run: its times, in order.
+            let t1 = s.get(self.t1).max(0.0);
+            let t2 = s.get(self.t2).max(t1);
+            self.times = [t1, t2, s.get(self.t3).max(t2)];
+        }
         if self.run {
             iota
         } else {
@@ -119,7 +134,8 @@ impl Behavior for MotorPattern {
     }
     fn transfer(&mut self, s: &mut Signals, _iota: f64, a: f64) {
         let t = self.n_now as f64 * self.dt;
-        let tau = a * s.get(self.amplitude) * profile(t, self.t1, self.t2, self.t3);
+        let [t1, t2, t3] = self.times;
+        let tau = a * s.get(self.amplitude) * profile(t, t1, t2, t3);
         s.set(self.tau, tau);
     }
     fn update(&mut self, _s: &mut Signals, iota: f64) {
@@ -130,7 +146,7 @@ impl Behavior for MotorPattern {
         self.was_above = iota > self.trigger;
         // Ticks land a few ulps either side of T3: allow a millionth of a tick.
         let next = n + 1;
-        self.running = run && (next as f64 * self.dt) <= self.t3 + 1e-6 * self.dt;
+        self.running = run && (next as f64 * self.dt) <= self.times[2] + 1e-6 * self.dt;
         self.n = if self.running { next } else { 0 };
     }
     fn report(&self, out: &mut dyn FnMut(&str, f64)) {
@@ -214,6 +230,46 @@ mod tests {
         h.ticks(2);
         close(h.get("tau"), 2.0 * 0.5); // t = 0.05: ι·A·½
         assert!(h.report().contains(&("runs".to_string(), 2.0)));
+    }
+
+    #[test]
+    fn driven_times_retime_the_next_run_not_the_playing_one() {
+        let p = [
+            ("t1", Number(0.1)),
+            ("t2", Number(0.2)),
+            ("t3", Number(0.3)),
+        ];
+        let mut h = Harness::new(&MotorPattern::decl(), &p, 0.05).unwrap();
+        h.set("s", 1.0);
+        h.ticks(2); // t = 0.05: rising, ½
+        close(h.get("tau"), 0.5);
+        // Stretch the times while the run plays: it still ends at T3 = 0.3 s.
+        h.set("t1", 0.2);
+        h.set("t2", 0.4);
+        h.set("t3", 0.6);
+        h.ticks(5); // t = 0.1 … 0.3
+        close(h.get("tau"), 0.0);
+        h.tick(); // ended, ι still high: no re-trigger
+        close(h.get("a"), 0.0);
+        // The next run plays the new times: at t = 0.1 it is half-way up (T1 = 0.2 s).
+        h.set("s", 0.0);
+        h.tick();
+        h.set("s", 1.0);
+        h.ticks(3);
+        close(h.get("tau"), 0.5);
+        // Unordered driven times are put in order (T2, T3 ← T1): the run holds its maximum
+        // until T1 and ends there. (A run plays to its T3 whatever ι does, so first let this
+        // one end: t = 0.6 s, ten ticks on.)
+        h.set("s", 0.0);
+        h.ticks(11);
+        close(h.get("r"), 0.0);
+        h.set("t2", 0.0);
+        h.set("t3", 0.0);
+        h.set("s", 1.0);
+        h.ticks(5); // t = 0.2 = T1 = T2 = T3: at the maximum, the last tick of the run
+        close(h.get("tau"), 1.0);
+        h.tick();
+        close(h.get("tau"), 0.0);
     }
 
     #[test]
