@@ -103,6 +103,20 @@ const COLORS: [RGBColor; 6] = [
     RGBColor(90, 90, 90),
 ];
 
+/// Sorted marks grouped into runs whose neighbours are at most `gap` apart: (first, last).
+fn mark_runs(marks: &[f64], gap: f64) -> Vec<(f64, f64)> {
+    let mut sorted = marks.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let mut runs: Vec<(f64, f64)> = Vec::new();
+    for m in sorted {
+        match runs.last_mut() {
+            Some(run) if m - run.1 <= gap => run.1 = m,
+            _ => runs.push((m, m)),
+        }
+    }
+    runs
+}
+
 /// Panels stacked vertically over a shared x axis; `marks` are vertical lines (e.g. the times
 /// of parameter changes). A panel with its own `xrange` spans that (a declared figure's
 /// window); the others share the range of their data.
@@ -144,14 +158,29 @@ pub fn panels(
             .axis_desc_style(("sans-serif", 17))
             .draw()
             .map_err(err)?;
-        // Marks outside the panel's range would be drawn over its margins.
-        for &m in marks.iter().filter(|&&m| m >= xr.0 && m <= xr.1) {
-            chart
-                .draw_series(LineSeries::new(
-                    [(m, yr.0), (m, yr.1)],
-                    BLACK.mix(0.6).stroke_width(2),
-                ))
-                .map_err(err)?;
+        // Marks outside the panel's range would be drawn over its margins. Marks closer than
+        // 2 % of the range (a ramp of `--at` changes) are one light band, not a black block.
+        let visible: Vec<f64> = marks
+            .iter()
+            .copied()
+            .filter(|&m| m >= xr.0 && m <= xr.1)
+            .collect();
+        for (a, b) in mark_runs(&visible, 0.02 * (xr.1 - xr.0)) {
+            if a == b {
+                chart
+                    .draw_series(LineSeries::new(
+                        [(a, yr.0), (a, yr.1)],
+                        BLACK.mix(0.6).stroke_width(2),
+                    ))
+                    .map_err(err)?;
+            } else {
+                chart
+                    .draw_series([Rectangle::new(
+                        [(a, yr.0), (b, yr.1)],
+                        BLACK.mix(0.08).filled(),
+                    )])
+                    .map_err(err)?;
+            }
         }
         for (i, s) in p.series.iter().enumerate() {
             let c = COLORS[i % COLORS.len()];
@@ -412,6 +441,15 @@ mod tests {
         .unwrap();
         assert!(std::fs::metadata(&p).unwrap().len() > 1000);
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn dense_marks_merge_into_runs_and_lone_marks_stay_lines() {
+        // A ramp of changes every 0.5 s from 10 to 12 s, one change at 20 s, on a 2 % gap of
+        // 0.6 s: one run and one line, whatever order the marks come in.
+        let marks = [20.0, 10.0, 10.5, 11.0, 11.5, 12.0];
+        assert_eq!(mark_runs(&marks, 0.6), vec![(10.0, 12.0), (20.0, 20.0)]);
+        assert_eq!(mark_runs(&[], 0.6), vec![]);
     }
 
     #[test]
