@@ -262,3 +262,72 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
         "CoM speed {early} then {late} m/s"
     );
 }
+
+#[test]
+fn the_speed_fit_follows_a_speed_change_while_walking() {
+    // docs/b4lc/speeds_fit.yaml makes the motor patterns' T1–T3 (and 12 more parameters)
+    // functions of v_cmd, so a speed change while running moves them: every one must be
+    // bindable, or `--at` refuses the change. Walking on across the change is measured by the
+    // plant (scripts/b4lc_ramp.sh runs the whole ramp: 0.625 → 1.25 → 0.625 m/s, 150 s).
+    let o = super::spinet(&[
+        "run",
+        "networks/b4lc.yaml",
+        "--set-file",
+        "docs/b4lc/speeds_fit.yaml",
+        "--set",
+        "v_cmd=0.625",
+        "--at",
+        "2 s:v_cmd=1.25",
+        "--duration",
+        "4 s",
+        "--no-plot",
+    ]);
+    let out = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{out}");
+    assert!(out.contains("at 2 s: v_cmd=1.25"), "{out}");
+    let report: Vec<(String, f64)> = out
+        .lines()
+        .filter_map(|l| l.strip_prefix("robot: "))
+        .filter_map(|l| l.split_once(" = "))
+        .filter_map(|(n, v)| Some((n.to_string(), v.trim().parse().ok()?)))
+        .collect();
+    assert_eq!(figure(&report, "falls"), 0.0, "{out}");
+    assert!(figure(&report, "steps") >= 6.0, "{out}"); // measured: 9
+}
+
+#[test]
+fn the_walking_direction_turns_the_path_while_walking() {
+    // Walking Direction (the GUI's slider) is Control Pelvis Yaw's target: changed at 2 s to
+    // ±0.3 rad, the path turns with it. Measured by the plant (lateral drift of the CoM from
+    // its start, 8 s): +0.3 rad −0.02 m, −0.3 rad −2.75 m (straight on −1.24 m: the initiation's
+    // sideways drift), i.e. 2.73 m apart after ~6 m of walking (2·sin 0.3 · 6 m ≈ 3.5 m).
+    let drift = |direction: &str| {
+        let o = super::spinet(&[
+            "run",
+            "networks/b4lc.yaml",
+            "--at",
+            &format!("2 s:direction={direction} rad"),
+            "--duration",
+            "8 s",
+            "--no-plot",
+        ]);
+        let out = String::from_utf8_lossy(&o.stdout).to_string();
+        assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+        let get = |name: &str| -> f64 {
+            let key = format!("robot: {name} = ");
+            let line = out.lines().find(|l| l.starts_with(&key));
+            line.unwrap_or_else(|| panic!("no `{name}` in\n{out}"))[key.len()..]
+                .trim()
+                .parse()
+                .unwrap()
+        };
+        assert_eq!(get("falls"), 0.0, "{out}");
+        get("lateral_drift")
+    };
+    let (left, right) = (drift("0.3"), drift("-0.3"));
+    assert!(left - right > 1.5, "left {left} m, right {right} m");
+}
