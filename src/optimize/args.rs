@@ -69,6 +69,11 @@ pub struct OptimizeArgs {
     /// [default: 1e-4].
     #[arg(long)]
     pub(super) tol: Option<f64>,
+    /// EM: a rollout that falls ends there and returns the objective as it stands (what it
+    /// earned until the fall, as the seed's step term R_s rewards the steps achieved), instead
+    /// of failing with 0.
+    #[arg(long)]
+    pub(super) score_falls: bool,
     /// PI²: ρ at the start; Σ_d = f_d·ρ·I in the parameters' SI units squared [default: 0.01].
     #[arg(long)]
     pub(super) rho: Option<f64>,
@@ -159,7 +164,7 @@ impl OptimizeArgs {
     /// An option given that `--method` does not take, with the methods that take it.
     pub(super) fn foreign_option(&self) -> Option<(&'static str, &'static str)> {
         use Method_::*;
-        let options: [(&str, bool, &[Method_]); 18] = [
+        let options: [(&str, bool, &[Method_]); 19] = [
             ("--particles", self.particles.is_some(), &[Pso]),
             ("--inertia", self.inertia.is_some(), &[Pso]),
             ("--c1", self.c1.is_some(), &[Pso]),
@@ -173,6 +178,7 @@ impl OptimizeArgs {
             ("--sigma", self.sigma.is_some(), &[Em]),
             ("--sigma-decay", self.sigma_decay.is_some(), &[Em]),
             ("--tol", self.tol.is_some(), &[Em]),
+            ("--score-falls", self.score_falls, &[Em]),
             ("--rho", self.rho.is_some(), &[Pi2]),
             ("--rho-end", self.rho_end.is_some(), &[Pi2]),
             ("--rho-updates", self.rho_updates.is_some(), &[Pi2]),

@@ -173,6 +173,7 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
         duration,
         stop: Arc::new(AtomicBool::new(false)),
         trace,
+        score_falls: a.score_falls,
     };
     // Every name must be one the compiler knows, before any rollout: the network must compile
     // with each parameter at the middle of its range, or (PI²) at its start (a value a kind
@@ -330,6 +331,7 @@ fn run(
             .map(|c| format!(" --constraint {c}"))
             .collect::<String>()
             + &a.from.map_or(String::new(), |t| format!(" --from {t} s"))
+            + if a.score_falls { " --score-falls" } else { "" }
     );
     let scored_file = dir.join("objective.txt");
     let mut rec = if a.resume {

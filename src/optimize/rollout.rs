@@ -31,6 +31,8 @@ pub struct Job {
     pub stop: Arc<AtomicBool>,
     /// What PI² records per time step (None for PSO and EM).
     pub trace: Option<TraceSpec>,
+    /// EM's `--score-falls`: a fall ends the rollout, scored by the objective at that tick.
+    pub score_falls: bool,
 }
 
 /// Per-time-step records of a rollout for PI²: the integral of a cost-rate signal over each
@@ -134,6 +136,9 @@ impl Job {
                 r.tick(&exec, program.dt);
             }
             if k % 100 == 99 {
+                if self.score_falls && fallen.iter().any(|&s| exec.get(s) > 0.5) {
+                    return self.objective.value(&program, &exec);
+                }
                 if fallen.iter().any(|&s| exec.get(s) > 0.5) {
                     *trace = rec.map(|r| r.fell(ticks, self.trace.as_ref().unwrap().fall_cost));
                     return Err(format!("fell at {:.2} s", (k + 1) as f64 * program.dt));
@@ -143,7 +148,7 @@ impl Job {
                 }
             }
         }
-        if fallen.iter().any(|&s| exec.get(s) > 0.5) {
+        if !self.score_falls && fallen.iter().any(|&s| exec.get(s) > 0.5) {
             *trace = rec.map(|r| r.fell(ticks, self.trace.as_ref().unwrap().fall_cost));
             return Err("fell".into());
         }

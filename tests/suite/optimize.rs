@@ -916,3 +916,36 @@ fn from_starts_every_rollout_in_the_warm_ups_state_with_its_own_parameters() {
         "--from 0.5 s",
     );
 }
+
+#[test]
+fn em_with_score_falls_scores_a_fall_by_what_it_earned() {
+    // Pushed back by 60 N the quadruped's flat gait falls at 1 s. Without --score-falls every
+    // rollout fails ("fell at"); with it each ends at the fall and is scored by the objective
+    // there: biped 1's fall count, which the plant has just raised to 1.
+    let run = |dir: &std::path::Path, extra: &[&str]| {
+        let mut args = vec![
+            "--param",
+            "push=-61 N:-60 N",
+            "--maximize",
+            "robot.b1_falls",
+            "--iterations",
+            "1",
+            "--rollouts-per-iteration",
+            "1",
+            "--duration",
+            "3s",
+        ];
+        args.extend_from_slice(extra);
+        let o = em("networks/quadruped.yaml", dir, "1", &args);
+        let log = std::fs::read_to_string(dir.join("rollouts.csv")).unwrap_or_default();
+        (o, log)
+    };
+    let (o, log) = run(&scratch("opt-em-falls-fail"), &[]);
+    assert!(log.contains(",failed: fell at "), "{log}{}", text(&o));
+    let (o, log) = run(&scratch("opt-em-falls-scored"), &["--score-falls"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(log.lines().count(), 3, "{log}");
+    for line in log.lines().skip(1) {
+        assert!(line.ends_with(",1.0,ok"), "{log}");
+    }
+}
