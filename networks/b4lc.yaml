@@ -40,6 +40,14 @@ params:
   push_y: 0                 # N, left +
   push_at: 20 s
   push_width: 100 ms
+  push_period: 100000 s     # a push every this long from push_at (the EM rollouts' series of pushes)
+  # Push recovery (seed 000 L863–L876, issue 16 result 3): RBF policies a = θᵀΦ(s) of the
+  # CoM's forward overspeed s = v − v_cmd, one per joint (stance hip Y, knee, ankle Y), learnt by
+  # `spinet optimize --method em` (scripts/b4lc_push_em.sh); weights 0 (the default) = off
+  pr_centres: [0.3, 0.5, 0.7, 0.9, 1.1]   # m/s of overspeed (plain numbers: rbf_policy states are)
+  pr_width: 0.12            # m/s, σ of each centre
+  pr_sigma_s: 0.3           # m/s: the reward's width along the sagittal speed error (σ_s)
+  pr_sigma_l: 0.3           # m/s: and along the lateral CoM speed (σ_l)
   # XcoM (Hof): ω0 = √(g/l), l the CoM height above the ankle
   l_pend: 0.952 m
   inv_omega0: 0.3115 s      # 1/ω0 = √(l/g)
@@ -156,8 +164,8 @@ figures:
         signals: [robot.trunk_pitch, robot.pelvis_pitch, robot.pelvis_roll]
 modules:
   robot: { kind: b4lc }
-  push_x: { kind: pulse, params: { delay: $push_at, width: $push_width, period: 100000 s, amplitude: $push_x } }
-  push_y: { kind: pulse, params: { delay: $push_at, width: $push_width, period: 100000 s, amplitude: $push_y } }
+  push_x: { kind: pulse, params: { delay: $push_at, width: $push_width, period: $push_period, amplitude: $push_x } }
+  push_y: { kind: pulse, params: { delay: $push_at, width: $push_width, period: $push_period, amplitude: $push_y } }
   brain:                    # "Brain Network" (L404–L412)
     modules:
       v_cmd: { kind: constant, params: { value: $v_cmd } }
@@ -374,6 +382,26 @@ modules:
       propel_knee_ratio: $propel_knee_ratio, lift_amp: $lift_amp, lift_t1: $lift_t1,
       lift_t2: $lift_t2, lift_t3: $lift_t3, lift_knee_ratio: $lift_knee_ratio, wa_amp: $wa_amp,
       wa_t1: $wa_t1, wa_t2: $wa_t2, wa_t3: $wa_t3 } }
+  push_recovery:            # seed 000's learnt push-recovery reflexes: "RL learns hip and ankle joints", "RL learns knee joints" (L863–L876)
+    modules:
+      neg_v_cmd: { kind: gain, params: { k: -1 } }
+      overspeed: { kind: sum }            # s = v − v_cmd (m/s): the CoM's forward speed over the walking units' command
+      # the policies, between the phases and the reflexes: torque (N·m) = θᵀΦ(s), on the stance leg only
+      hip: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width] } }
+      knee: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width] } }
+      ankle: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width] } }
+      hip_left: { kind: product }
+      hip_right: { kind: product }
+      knee_left: { kind: product }
+      knee_right: { kind: product }
+      ankle_left: { kind: product }
+      ankle_right: { kind: product }
+      # the seed's reward r(t) = exp(−k_s|ΔXcoM_s| − k_l|ΔXcoM_l|), read as a Gaussian of the
+      # CoM's speed errors (docs/b4lc.md), counted from the first push on: R = ∫ r dt
+      reward: { kind: rbf_policy, params: { states: 2, centres: [0, 0], widths: [$pr_sigma_s, $pr_sigma_l], w0: 1 } }
+      pushed: { kind: step, params: { at: $push_at } }
+      reward_after_push: { kind: product }
+      return: { kind: integrator }
   arms:                     # arm holders (not a GUI group; the seed's Arm Swing is not built)
     modules:
       hold_l_shoulder_x: { kind: feedback_reflex, params: { stimulation: enabled, target: 0.1 rad, stiffness: 40 N·m/rad, damping: 3 N·m·s/rad } }
@@ -386,6 +414,36 @@ connections:
   - brain.v_cmd.y -> robot.v_ref          # V_ref of the seed's speed measures (report)
   - push_x.y -> robot.push_fx
   - push_y.y -> robot.push_fy
+  # push recovery: state, the stance leg's gates, the compensation torques, the reward
+  - robot.com_vx -> push_recovery.overspeed.u
+  - brain.walking_speed.y -> push_recovery.neg_v_cmd.u
+  - push_recovery.neg_v_cmd.y -> push_recovery.overspeed.u
+  - push_recovery.overspeed.y -> push_recovery.hip.s0
+  - push_recovery.overspeed.y -> push_recovery.knee.s0
+  - push_recovery.overspeed.y -> push_recovery.ankle.s0
+  - push_recovery.hip.a -> push_recovery.hip_left.u
+  - robot.contact_l -> push_recovery.hip_left.u
+  - push_recovery.hip.a -> push_recovery.hip_right.u
+  - robot.contact_r -> push_recovery.hip_right.u
+  - push_recovery.knee.a -> push_recovery.knee_left.u
+  - robot.contact_l -> push_recovery.knee_left.u
+  - push_recovery.knee.a -> push_recovery.knee_right.u
+  - robot.contact_r -> push_recovery.knee_right.u
+  - push_recovery.ankle.a -> push_recovery.ankle_left.u
+  - robot.contact_l -> push_recovery.ankle_left.u
+  - push_recovery.ankle.a -> push_recovery.ankle_right.u
+  - robot.contact_r -> push_recovery.ankle_right.u
+  - push_recovery.hip_left.y -> left_leg.tau_hip_y.u
+  - push_recovery.hip_right.y -> right_leg.tau_hip_y.u
+  - push_recovery.knee_left.y -> left_leg.tau_knee.u
+  - push_recovery.knee_right.y -> right_leg.tau_knee.u
+  - push_recovery.ankle_left.y -> left_leg.tau_ankle_y.u
+  - push_recovery.ankle_right.y -> right_leg.tau_ankle_y.u
+  - push_recovery.overspeed.y -> push_recovery.reward.s0
+  - robot.com_vy -> push_recovery.reward.s1
+  - push_recovery.reward.a -> push_recovery.reward_after_push.u
+  - push_recovery.pushed.y -> push_recovery.reward_after_push.u
+  - push_recovery.reward_after_push.y -> push_recovery.return.u
   # brain → walking phase
   - brain.walking_termination.a -> walking_phase.closing_step.s
   - brain.walking_termination.a -> walking_phase.closing_swing.s

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 15, skill 4: push recovery while walking. A push of FORCE N for 0.1 s on the torso's CoM
-# at N times across one stride (from 20.0 s, STEP_S apart), from DIRECTION (front: −x, behind:
+# at N times across one stride (from START s, default 20.0, STEP_S apart), from DIRECTION (front: −x, behind:
 # +x, left: +y, right: −y); each run walks 30 s and the plant's report says whether it fell.
 #   bash scripts/b4lc_push.sh behind [FORCE] [N] [STEP_S] [EXTRA spinet options…]
 #   bash scripts/b4lc_push.sh behind 300 10 0.058
@@ -29,6 +29,6 @@ one() {
 }
 export -f one
 export spinet
-for k in $(seq 0 $((n - 1))); do python3 -c "print(round(20 + $k * $step, 3))"; done |
+for k in $(seq 0 $((n - 1))); do python3 -c "print(round(${START:-20} + $k * $step, 3))"; done |
   xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {} "${set_push[@]}" "$@" | sort -k3 -n | tee /dev/stderr |
   grep -c "falls=0" | sed "s|^|$dir $force N: survived |; s|$| of $n|"

@@ -316,7 +316,11 @@ fn the_walking_direction_turns_the_path_while_walking() {
             "--no-plot",
         ]);
         let out = String::from_utf8_lossy(&o.stdout).to_string();
-        assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.status.success(),
+            "{out}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         let get = |name: &str| -> f64 {
             let key = format!("robot: {name} = ");
             let line = out.lines().find(|l| l.starts_with(&key));
@@ -330,4 +334,45 @@ fn the_walking_direction_turns_the_path_while_walking() {
     };
     let (left, right) = (drift("0.3"), drift("-0.3"));
     assert!(left - right > 1.5, "left {left} m, right {right} m");
+}
+
+#[test]
+fn the_em_learnt_push_recovery_survives_pushes_from_behind_the_untrained_network_does_not() {
+    // docs/b4lc/push_em_theta.yaml: θ of the push-recovery RBF policies that
+    // scripts/b4lc_push_em.sh learnt (seed 1). A 300 N, 0.1 s push from behind in late single
+    // support, at two times of the stride where the network without them falls (measured:
+    // at 21.79 s and 21.84 s); with them it walks on to 24 s (measured: to 30 s).
+    let falls = |at: &str, theta: bool| {
+        let push_at = format!("push_at={at} s");
+        let mut args = vec![
+            "run",
+            "networks/b4lc.yaml",
+            "--set",
+            "push_x=300",
+            "--set",
+            &push_at,
+            "--duration",
+            "24 s",
+            "--no-plot",
+        ];
+        if theta {
+            args.extend(["--set-file", "docs/b4lc/push_em_theta.yaml"]);
+        }
+        let o = super::spinet(&args);
+        let out = String::from_utf8_lossy(&o.stdout).to_string();
+        assert!(
+            o.status.success(),
+            "{out}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let line = out.lines().find(|l| l.starts_with("robot: falls = "));
+        line.unwrap_or_else(|| panic!("no falls in\n{out}"))["robot: falls = ".len()..]
+            .trim()
+            .parse::<f64>()
+            .unwrap()
+    };
+    for at in ["20.232", "20.29"] {
+        assert_eq!(falls(at, false), 1.0, "untrained, push at {at} s");
+        assert_eq!(falls(at, true), 0.0, "learnt, push at {at} s");
+    }
 }
