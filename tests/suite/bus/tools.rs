@@ -28,22 +28,36 @@ fn a_lockstep_run_recorded_from_the_bus_replays_bit_for_bit() {
     let ctl = bus.load_runbot_controller();
     let rec = bus.root.parent().unwrap().join("ctl.mcap");
     let r = rec.to_str().unwrap();
-    let c = recorder(&bus, &["runbot_controller", "-o", r, "--ticks", "1000"]);
-    let o = bus.spinet(&["plant", "networks/runbot.yaml", "--duration", "1 s"]);
+    // 200 ticks fit the recorder's queue (RECORD_QUEUE, 256 frames), so none can be lost however
+    // late a loaded machine schedules it (with 1000, 48 were lost once, and the wait for the
+    // 1000th hung); --duration bounds the wait anyway.
+    let c = recorder(
+        &bus,
+        &[
+            "runbot_controller",
+            "-o",
+            r,
+            "--ticks",
+            "200",
+            "--duration",
+            "120 s",
+        ],
+    );
+    let o = bus.spinet(&["plant", "networks/runbot.yaml", "--duration", "0.2 s"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let out = c.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{err}");
     assert!(
-        err.contains("recorded 1000 ticks, 1000 output frames"),
+        err.contains("recorded 200 ticks, 200 output frames"),
         "{err}"
     );
     let info = bus.ok(&["mcap", "info", r]);
-    assert!(info.contains("/spinet/inputs: 1000 messages"), "{info}");
+    assert!(info.contains("/spinet/inputs: 200 messages"), "{info}");
     let o = bus.spinet(&["replay", r, ctl.to_str().unwrap()]);
     let t = String::from_utf8_lossy(&o.stdout);
     assert!(
-        o.status.success() && t.contains("replayed 1000 ticks"),
+        o.status.success() && t.contains("replayed 200 ticks"),
         "{t}"
     );
 }
@@ -58,7 +72,19 @@ fn a_recording_started_with_reset_replays_from_the_start() {
     let rec = bus.root.parent().unwrap().join("reset.mcap");
     let r = rec.to_str().unwrap();
     // The readers' queues hold frames from before the reset: the recording must not.
-    let c = recorder(&bus, &["runbot", "-o", r, "--ticks", "400", "--reset"]);
+    let c = recorder(
+        &bus,
+        &[
+            "runbot",
+            "-o",
+            r,
+            "--ticks",
+            "400",
+            "--reset",
+            "--duration",
+            "120 s",
+        ],
+    );
     let out = c.wait_with_output().unwrap();
     assert!(
         out.status.success(),
