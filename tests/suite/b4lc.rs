@@ -263,15 +263,34 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     );
 }
 
+/// `spinet run` with `args` (after `run networks/b4lc.yaml`), which must succeed: its whole
+/// printout (stdout and stderr) and the plant's report (the `robot: NAME = VALUE` lines).
+fn run_cli(args: &[&str]) -> (String, Vec<(String, f64)>) {
+    let mut all = vec!["run", "networks/b4lc.yaml"];
+    all.extend_from_slice(args);
+    let o = super::spinet(&all);
+    let out = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{out}");
+    let report = out
+        .lines()
+        .filter_map(|l| l.strip_prefix("robot: "))
+        .filter_map(|l| l.split_once(" = "))
+        .filter_map(|(n, v)| Some((n.to_string(), v.trim().parse().ok()?)))
+        .collect();
+    (out, report)
+}
+
 #[test]
 fn the_speed_fit_follows_a_speed_change_while_walking() {
     // docs/b4lc/speeds_fit.yaml makes the motor patterns' T1–T3 (and 12 more parameters)
     // functions of v_cmd, so a speed change while running moves them: every one must be
     // bindable, or `--at` refuses the change. Walking on across the change is measured by the
     // plant (scripts/b4lc_ramp.sh runs the whole ramp: 0.625 → 1.25 → 0.625 m/s, 150 s).
-    let o = super::spinet(&[
-        "run",
-        "networks/b4lc.yaml",
+    let (out, report) = run_cli(&[
         "--set-file",
         "docs/b4lc/speeds_fit.yaml",
         "--set",
@@ -282,19 +301,7 @@ fn the_speed_fit_follows_a_speed_change_while_walking() {
         "4 s",
         "--no-plot",
     ]);
-    let out = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{out}");
     assert!(out.contains("at 2 s: v_cmd=1.25"), "{out}");
-    let report: Vec<(String, f64)> = out
-        .lines()
-        .filter_map(|l| l.strip_prefix("robot: "))
-        .filter_map(|l| l.split_once(" = "))
-        .filter_map(|(n, v)| Some((n.to_string(), v.trim().parse().ok()?)))
-        .collect();
     assert_eq!(figure(&report, "falls"), 0.0, "{out}");
     assert!(figure(&report, "steps") >= 6.0, "{out}"); // measured: 9
 }
@@ -306,31 +313,10 @@ fn the_walking_direction_turns_the_path_while_walking() {
     // its start, 8 s): +0.3 rad −0.02 m, −0.3 rad −2.75 m (straight on −1.24 m: the initiation's
     // sideways drift), i.e. 2.73 m apart after ~6 m of walking (2·sin 0.3 · 6 m ≈ 3.5 m).
     let drift = |direction: &str| {
-        let o = super::spinet(&[
-            "run",
-            "networks/b4lc.yaml",
-            "--at",
-            &format!("2 s:direction={direction} rad"),
-            "--duration",
-            "8 s",
-            "--no-plot",
-        ]);
-        let out = String::from_utf8_lossy(&o.stdout).to_string();
-        assert!(
-            o.status.success(),
-            "{out}{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let get = |name: &str| -> f64 {
-            let key = format!("robot: {name} = ");
-            let line = out.lines().find(|l| l.starts_with(&key));
-            line.unwrap_or_else(|| panic!("no `{name}` in\n{out}"))[key.len()..]
-                .trim()
-                .parse()
-                .unwrap()
-        };
-        assert_eq!(get("falls"), 0.0, "{out}");
-        get("lateral_drift")
+        let turn = format!("2 s:direction={direction} rad");
+        let (out, report) = run_cli(&["--at", &turn, "--duration", "8 s", "--no-plot"]);
+        assert_eq!(figure(&report, "falls"), 0.0, "{out}");
+        figure(&report, "lateral_drift")
     };
     let (left, right) = (drift("0.3"), drift("-0.3"));
     assert!(left - right > 1.5, "left {left} m, right {right} m");
@@ -345,8 +331,6 @@ fn the_em_learnt_push_recovery_survives_pushes_from_behind_the_untrained_network
     let falls = |at: &str, theta: bool| {
         let push_at = format!("push_at={at} s");
         let mut args = vec![
-            "run",
-            "networks/b4lc.yaml",
             "--set",
             "push_x=300",
             "--set",
@@ -358,18 +342,7 @@ fn the_em_learnt_push_recovery_survives_pushes_from_behind_the_untrained_network
         if theta {
             args.extend(["--set-file", "docs/b4lc/push_em_theta.yaml"]);
         }
-        let o = super::spinet(&args);
-        let out = String::from_utf8_lossy(&o.stdout).to_string();
-        assert!(
-            o.status.success(),
-            "{out}{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let line = out.lines().find(|l| l.starts_with("robot: falls = "));
-        line.unwrap_or_else(|| panic!("no falls in\n{out}"))["robot: falls = ".len()..]
-            .trim()
-            .parse::<f64>()
-            .unwrap()
+        figure(&run_cli(&args).1, "falls")
     };
     for at in ["20.232", "20.29"] {
         assert_eq!(falls(at, false), 1.0, "untrained, push at {at} s");
