@@ -136,10 +136,11 @@ impl Job {
                 r.tick(&exec, program.dt);
             }
             if k % 100 == 99 {
-                if self.score_falls && fallen.iter().any(|&s| exec.get(s) > 0.5) {
+                let fell = fallen.iter().any(|&s| exec.get(s) > 0.5);
+                if fell && self.score_falls {
                     return self.objective.value(&program, &exec);
                 }
-                if fallen.iter().any(|&s| exec.get(s) > 0.5) {
+                if fell {
                     *trace = rec.map(|r| r.fell(ticks, self.trace.as_ref().unwrap().fall_cost));
                     return Err(format!("fell at {:.2} s", (k + 1) as f64 * program.dt));
                 }
