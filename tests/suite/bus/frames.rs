@@ -1,6 +1,7 @@
 //! Frames: what the network does with its inputs — the tick sequence, bursts, limits, stale inputs.
 
 use super::*;
+use std::cell::Cell;
 
 #[test]
 fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
@@ -45,39 +46,49 @@ fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
     );
     // Frames flowing: y = 2x. A writer counts its ticks on (a frame 0 would start a new
     // session).
-    let k = std::cell::Cell::new(0u64);
-    let last_sent = std::cell::Cell::new(Instant::now());
+    let k = Cell::new(0u64);
+    let last_sent = Cell::new(Instant::now());
     let feed = |v: f64, d: Duration| {
         let end = Instant::now() + d;
-        while Instant::now() < end {
-            c.publish(k.get(), 0.0, |f| f[x] = v).unwrap();
-            last_sent.set(Instant::now());
-            k.set(k.get() + 1);
-            std::thread::sleep(Duration::from_millis(1));
-        }
+        feed_until(&c, x, &k, &last_sent, v, || {
+            (Instant::now() >= end).then_some(())
+        });
+    };
+    // Reads are made while frames keep flowing: a machine so loaded that this thread stalls
+    // past the 30 ms timeout between its last frame and a read would (rightly) read -7.
+    let output = |v: f64| {
+        let mut last = None;
+        feed_until(&c, x, &k, &last_sent, v, || {
+            let o = c.try_outputs(|h, o| (h.tick, o[y]))?;
+            last = Some(o);
+            (o.1 != -7.0).then_some(o)
+        })
+        .or(last)
     };
     feed(1.5, Duration::from_millis(200));
-    c.drain_outputs();
     // (Not safe: the output is 2x, not the safe -7. The status is checked where its
     // answer cannot come after the 30 ms timeout: see the lockstep and clamp tests.)
-    let got = c.wait_outputs(Duration::from_secs(1), |_, o| o[y]).unwrap();
+    let (mut last_good, got) = output(1.5).expect("output frames");
     assert_eq!(got, 3.0);
-    let t = tel.latest(|_, v| v.to_vec()).expect("telemetry frames");
+    // The first telemetry frame of a live tick shows the input, the output and the gain.
+    let t = feed_until(&c, x, &k, &last_sent, 1.5, || {
+        tel.next(|_, v| v.to_vec()).filter(|t| t[2] == 0.0)
+    })
+    .expect("telemetry frames of live ticks");
+    // (Dropping what a stall of this thread may have queued while it was still writing.)
+    c.drain_outputs();
     assert_eq!(t.len(), 11);
     assert_eq!(
         (t[0], t[1], t[2], t[3], t[4], t[6]),
         (1.5, 3.0, 0.0, 0.0, 2.0, 3.0)
     );
-    // Inputs stop: outputs go to -7 once 200 ms have passed, cleanly from one tick to the next.
-    feed(1.5, Duration::from_millis(100));
-    c.drain_outputs();
-    let mut last_good: Option<u64> = None;
+    // Inputs stop: outputs go to -7 once 30 ms have passed, cleanly from one tick to the next.
     let first_safe = loop {
         let (tick, v) = c
             .wait_outputs(Duration::from_secs(1), |h, o| (h.tick, o[y]))
             .expect("output frames keep coming");
         if v == 3.0 {
-            last_good = Some(tick);
+            last_good = tick;
         } else {
             assert_eq!(
                 v, -7.0,
@@ -86,13 +97,11 @@ fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
             break tick;
         }
     };
-    // From the last input frame sent (not from after the drain, which a loaded machine can
-    // make last longer than the margin): the daemon cannot go safe before its 30 ms.
+    // From the last input frame sent: the daemon cannot go safe before its 30 ms.
     let waited = last_sent.get().elapsed();
-    let good = last_good.expect("good frames after the inputs stopped");
     // (A reader on a loaded machine may lose an output frame or two: the ticks need not be
     // consecutive; what matters is that no other value came between.)
-    assert!(first_safe > good);
+    assert!(first_safe > last_good);
     assert!(
         waited >= Duration::from_millis(29),
         "safe after {waited:?}, before the timeout"
@@ -104,24 +113,39 @@ fn rust_client_drives_a_network_and_stale_inputs_go_safe_then_recover() {
         "{s}"
     );
     // Frames resume: recovered.
-    feed(1.5, Duration::from_millis(100));
-    c.drain_outputs();
-    assert_eq!(
-        c.wait_outputs(Duration::from_secs(1), |_, o| o[y]),
-        Some(3.0)
-    );
+    assert_eq!(output(1.5).map(|o| o.1), Some(3.0));
     let s = bus.status("net_s");
     assert_eq!(s["sequence"]["resets"], 0, "{s}");
     assert_eq!(s["rejected"]["duplicate"], 0, "{s}");
-    // A parameter change while running.
+    // A parameter change while running: the first live output after it is 4x.
     bus.ok(&["set", "g.k=4"]);
     std::thread::sleep(Duration::from_millis(50));
     feed(1.5, Duration::from_millis(50));
     c.drain_outputs();
-    assert_eq!(
-        c.wait_outputs(Duration::from_secs(1), |_, o| o[y]),
-        Some(6.0)
-    );
+    assert_eq!(output(1.5).map(|o| o.1), Some(6.0));
+}
+
+/// Publish `x = v` every millisecond, counting the ticks on in `k`, until `look` finds what it
+/// looks for (`None` after 5 s).
+fn feed_until<R>(
+    c: &NetworkClient,
+    x: usize,
+    k: &Cell<u64>,
+    last_sent: &Cell<Instant>,
+    v: f64,
+    mut look: impl FnMut() -> Option<R>,
+) -> Option<R> {
+    let end = Instant::now() + Duration::from_secs(5);
+    while Instant::now() < end {
+        c.publish(k.get(), 0.0, |f| f[x] = v).unwrap();
+        last_sent.set(Instant::now());
+        k.set(k.get() + 1);
+        std::thread::sleep(Duration::from_millis(1));
+        if let Some(r) = look() {
+            return Some(r);
+        }
+    }
+    None
 }
 
 #[test]
