@@ -28,6 +28,8 @@ params:
   close_xcom: 5 cm          # the XcoM ahead of the stance ankle that a foot set beside it leaves to Stand
   stand_width_min: 12 cm    # and the feet at least this far apart sideways (narrower stances toppled sideways in Stand)
   stand_xcom_margin: 2 cm   # Stand takes over only with the frontal XcoM this far inside both ankles (else one more closing step)
+  stand_vy_max: 0.2 m/s     # and the CoM's sideways speed below this (faster takeovers toppled over one foot: Lat. Balance Ankle's torque is too small to stop it)
+  stand_xcom_ahead: 12 cm   # and the sagittal XcoM at most this far ahead of both ankles (the toes are 21 cm ahead)
   stand_width: 17 cm        # closing step: the feet side by side at hip width (the hip spacing, as standing)
   close_hip_x_k: 400 N·m/rad  # closing step: the swing hip X follows the stance hip's angle (feet at hip width)
   close_hip_x_d: 20 N·m·s/rad
@@ -260,6 +262,10 @@ modules:
       xcom_inside_left: { kind: sigmoid, params: { threshold: -$stand_xcom_margin / 1 m, slope: -200 } }   # frontal XcoM right of the left ankle
       xcom_inside_right: { kind: sigmoid, params: { threshold: $stand_xcom_margin / 1 m, slope: 200 } }   # and left of the right ankle
       wide_enough: { kind: sigmoid, params: { threshold: $stand_width_min / 1 m, slope: 200 } }
+      not_sliding_left: { kind: sigmoid, params: { threshold: -$stand_vy_max * 1 s / 1 m, slope: 100 } }   # the CoM not moving sideways to the right faster than stand_vy_max
+      not_sliding_right: { kind: sigmoid, params: { threshold: $stand_vy_max * 1 s / 1 m, slope: -100 } }  # nor to the left
+      xcom_behind_toes_left: { kind: sigmoid, params: { threshold: $stand_xcom_ahead / 1 m, slope: -200 } }    # sagittal XcoM over the left foot, not beyond its toes
+      xcom_behind_toes_right: { kind: sigmoid, params: { threshold: $stand_xcom_ahead / 1 m, slope: -200 } }
       together: { kind: product }
     connections:
       - left.phase -> right.other
@@ -284,6 +290,10 @@ modules:
       - foot_width.y -> wide_enough.u
       - wide_enough.y -> together.u
       - xcom_inside_right.y -> together.u
+      - xcom_behind_toes_left.y -> together.u
+      - not_sliding_left.y -> together.u
+      - not_sliding_right.y -> together.u
+      - xcom_behind_toes_right.y -> together.u
       - together.y -> feet_together.cond
   spinal_cord:              # "Reflexes Spinal Cord" (L430–L443)
     modules:
@@ -456,6 +466,10 @@ connections:
   - robot.com_x_r -> walking_phase.foot_gap.u
   - left_leg.lat_balance_ankle.xcom -> walking_phase.xcom_inside_left.u
   - right_leg.lat_balance_ankle.xcom -> walking_phase.xcom_inside_right.u
+  - spinal_cord.forward_velocity_left.xcom -> walking_phase.xcom_behind_toes_left.u
+  - robot.com_vy -> walking_phase.not_sliding_left.u
+  - robot.com_vy -> walking_phase.not_sliding_right.u
+  - spinal_cord.forward_velocity_right.xcom -> walking_phase.xcom_behind_toes_right.u
   - robot.com_y_l -> walking_phase.neg_com_y_left.u
   - walking_phase.neg_com_y_left.y -> walking_phase.foot_width.u
   - robot.com_y_r -> walking_phase.foot_width.u

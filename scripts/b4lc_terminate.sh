@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Issue 15, skill 2: walking termination back to standing, surveyed across the gait cycle.
 # Each run walks at the network's speed command, sets `walk=0` at a stop time (Walking
-# Termination), runs 16 s more and is judged from the plant's signals in the physics world:
+# Termination), runs AFTER (16) s more and is judged from the plant's signals in the physics world:
 # standing = not fallen and Stand active for the last ≥ 10 s; the final foot separation (ankle to
 # ankle, sagittal and lateral), CoM speed and foot loads at the end.
 #   bash scripts/b4lc_terminate.sh [FIRST_STOP_S] [N] [STEP_S] [EXTRA spinet options…]
 #   bash scripts/b4lc_terminate.sh 10 10 0.059      # 10 stop times over one stride (0.59 s)
-# Two runs at a time (JOBS=2); a run takes ~2 s of wall time.
+# Two runs at a time (JOBS=2); a run takes ~2 s of wall time. AFTER=30 runs 30 s after each
+# stop (docs/b4lc.md's survey: late takeovers need it); NETWORK= runs a variant of the file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 first=${1:-10}
@@ -14,6 +15,8 @@ n=${2:-10}
 step=${3:-0.059}
 shift $(( $# < 3 ? $# : 3 ))
 spinet=${SPINET:-target/release/spinet}
+network=${NETWORK:-networks/b4lc.yaml}
+after=${AFTER:-16}       # s run after the stop   # a variant of the network (a copy needs lib/ beside it)
 jobs=${JOBS:-2}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -22,8 +25,8 @@ signals=robot.com_vx,robot.com_vy,robot.com_x_l,robot.com_x_r,robot.com_y_l,robo
 one() {
   local t=$1; shift
   local end
-  end=$(python3 -c "print($t + 16)")
-  nice -n 10 "$spinet" run networks/b4lc.yaml --duration "${end}s" --no-plot \
+  end=$(python3 -c "print($t + $after)")
+  nice -n 10 "$spinet" run "$network" --duration "${end}s" --no-plot \
       --at "$t s:walk=0" --trace "$tmp/$t.csv" --trace-every 10 --signals "$signals" "$@" \
       > "$tmp/$t.log" 2>&1 || { echo "stop $t: spinet failed"; cat "$tmp/$t.log"; return; }
   python3 - "$tmp/$t.csv" "$t" <<'PY'
@@ -50,7 +53,7 @@ print(f"stop {t:.3f} s: {'STANDS' if up else 'FELL' if fallen else 'NOT STANDING
 PY
 }
 export -f one
-export spinet tmp signals
+export spinet network after tmp signals
 for k in $(seq 0 $((n - 1))); do python3 -c "print(round($first + $k * $step, 3))"; done |
   xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {} "$@" | sort -k2 -n | tee "$tmp/all.txt"
-echo "standing ≥ 10 s: $(grep -c STANDS "$tmp/all.txt") of $n"
+echo "standing ≥ 10 s: $(grep -c STANDS "$tmp/all.txt") of $n; fell: $(grep -c FELL "$tmp/all.txt")"

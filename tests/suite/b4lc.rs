@@ -263,6 +263,50 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     );
 }
 
+#[test]
+fn a_termination_hands_over_to_stand_only_with_the_xcom_over_the_feet_and_a_slow_sway() {
+    // Stop at 3.413 s: the first closing steps land with the CoM moving sideways at 0.4 m/s or
+    // the XcoM beyond the toes; Stand taking over there (before these two conditions) toppled
+    // the robot at 7.96 s. Now the phase machines step in place until both hold. Measured:
+    // Stand from 7.16 s, standing at 10 s (scripts/b4lc_terminate.sh surveys 50 stop times).
+    let p = network();
+    let mut e = Executor::new(&p, &registry()).unwrap();
+    let slot = |path: &str| {
+        p.signal(path)
+            .unwrap_or_else(|| panic!("no signal `{path}`"))
+    };
+    let ticks = |s: f64| (s / p.dt).round() as u64;
+    for _ in 0..ticks(3.413) {
+        e.tick();
+    }
+    e.set(p.param("brain.walking.value").unwrap(), 0.0);
+    let mut at_takeover = None;
+    for _ in ticks(3.413)..ticks(10.0) {
+        // (Stand follows the check one tick later: the values it was taken on.)
+        let seen = (
+            e.get(slot("robot.com_vy")),
+            e.get(slot("spinal_cord.forward_velocity_left.xcom")),
+            e.get(slot("spinal_cord.forward_velocity_right.xcom")),
+        );
+        e.tick();
+        if at_takeover.is_none() && e.get(slot("brain.stand.a")) > 0.5 {
+            at_takeover = Some(seen);
+        }
+        assert_eq!(e.get(slot("robot.fallen")), 0.0, "fell");
+    }
+    let (vy, xl, xr) = at_takeover.expect("Stand never took over");
+    eprintln!(
+        "at the takeover: vy {vy:.3} m/s, sagittal XcoM {xl:.3} / {xr:.3} m ahead of the ankles"
+    );
+    assert!(vy.abs() < 0.2, "the CoM went sideways at {vy} m/s");
+    assert!(
+        xl < 0.12 && xr < 0.12,
+        "the XcoM {xl} / {xr} m ahead of the ankles"
+    );
+    assert_eq!(e.get(slot("brain.stand.a")), 1.0);
+    assert_eq!(e.get(slot("brain.walking_cyclic.a")), 0.0);
+}
+
 /// `spinet run` with `args` (after `run networks/b4lc.yaml`), which must succeed: its whole
 /// printout (stdout and stderr) and the plant's report (the `robot: NAME = VALUE` lines).
 fn run_cli(args: &[&str]) -> (String, Vec<(String, f64)>) {
