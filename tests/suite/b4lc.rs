@@ -4,7 +4,7 @@
 
 use super::{registry, root};
 use spinet_engine::harness::first_divergence;
-use spinet_engine::kind::ParamValue;
+use spinet_engine::kind::{ParamValue, Slot};
 use spinet_engine::{compile_file, compile_str, Executor, Options, Program};
 
 fn network() -> Program {
@@ -14,13 +14,25 @@ fn network() -> Program {
     c.result.unwrap_or_else(|_| panic!("{text}"))
 }
 
-/// The plant's run report after `seconds` of the network.
-fn walk(p: &Program, seconds: f64) -> Vec<(String, f64)> {
+/// An executor of the network after `seconds` of it.
+fn walked(p: &Program, seconds: f64) -> Executor {
     let mut e = Executor::new(p, &registry()).unwrap();
     for _ in 0..(seconds / p.dt).round() as u64 {
         e.tick();
     }
-    e.reports()
+    e
+}
+
+/// The slot of the signal at `path`.
+fn slot(p: &Program, path: &str) -> Slot {
+    p.signal(path)
+        .unwrap_or_else(|| panic!("no signal `{path}`"))
+}
+
+/// The plant's run report after `seconds` of the network.
+fn walk(p: &Program, seconds: f64) -> Vec<(String, f64)> {
+    walked(p, seconds)
+        .reports()
         .into_iter()
         .filter(|(i, _, _)| p.modules[*i].path == "robot")
         .map(|(_, n, v)| (n, v))
@@ -193,18 +205,12 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     // across the gait cycle). Measured from 3 s: Stand takes over at 5.60 s; the CoM then sways
     // between the feet, at most 0.24 m/s in 6–7 s and 0.04 m/s in 7–8 s.
     let p = network();
-    let mut e = Executor::new(&p, &registry()).unwrap();
-    let slot = |path: &str| {
-        p.signal(path)
-            .unwrap_or_else(|| panic!("no signal `{path}`"))
-    };
+    let slot = |path: &str| slot(&p, path);
     let walking = p
         .param("brain.walking.value")
         .expect("the Walking slider is a bindable parameter");
     let ticks = |s: f64| (s / p.dt).round() as u64;
-    for _ in 0..ticks(3.0) {
-        e.tick();
-    }
+    let mut e = walked(&p, 3.0);
     // It walks at the stop: Walking Cyclic active, Stand inhibited, and the CoM moving.
     assert_eq!(e.get(slot("brain.walking_cyclic.a")), 1.0);
     assert_eq!(e.get(slot("brain.stand.a")), 0.0);
@@ -270,15 +276,9 @@ fn a_termination_hands_over_to_stand_only_with_the_xcom_over_the_feet_and_a_slow
     // the robot at 7.96 s. Now the phase machines step in place until both hold. Measured:
     // Stand from 7.16 s, standing at 10 s (scripts/b4lc_terminate.sh surveys 50 stop times).
     let p = network();
-    let mut e = Executor::new(&p, &registry()).unwrap();
-    let slot = |path: &str| {
-        p.signal(path)
-            .unwrap_or_else(|| panic!("no signal `{path}`"))
-    };
+    let slot = |path: &str| slot(&p, path);
     let ticks = |s: f64| (s / p.dt).round() as u64;
-    for _ in 0..ticks(3.413) {
-        e.tick();
-    }
+    let mut e = walked(&p, 3.413);
     e.set(p.param("brain.walking.value").unwrap(), 0.0);
     let mut at_takeover = None;
     for _ in ticks(3.413)..ticks(10.0) {
