@@ -55,6 +55,7 @@ params:
   inv_omega0: 0.3115 s      # 1/ω0 = √(l/g)
   # stand (as b4lc_stand.yaml)
   xcom_gain: -700 N
+  xcom_gain_stand: -1400 N  # Balance Ankle Pitch in the Stand after a termination (twice the quiet stand's: it slid backwards over the heels)
   xcom_target: 1 cm
   lat_gain: 400 N
   lat_mid: 8.5 cm
@@ -297,11 +298,14 @@ modules:
       - together.y -> feet_together.cond
   spinal_cord:              # "Reflexes Spinal Cord" (L430–L443)
     modules:
-      balance_ankle_pitch_left: { kind: xcom_reflex, params: { length: $l_pend, gain: $xcom_gain, target: $xcom_target } }
+      # Balance Ankle Pitch's gain: xcom_gain, xcom_gain_stand once a Walking Termination has stood
+      balance_ankle_pitch_gain: { kind: sum, params: { bias: $xcom_gain / 1 N } }
+      balance_ankle_pitch_gain_after: { kind: gain, params: { k: ($xcom_gain_stand - $xcom_gain) / 1 N } }
+      balance_ankle_pitch_left: { kind: xcom_reflex, params: { length: $l_pend, target: $xcom_target } }
       forward_velocity_left: { kind: xcom_reflex, params: { length: $l_pend, gain: $fv_gain } }
       forward_velocity_target_left: { kind: sum }
       velocity_xcom_left: { kind: gain, params: { k: $inv_omega0 / 1 s } }
-      balance_ankle_pitch_right: { kind: xcom_reflex, params: { length: $l_pend, gain: $xcom_gain, target: $xcom_target } }
+      balance_ankle_pitch_right: { kind: xcom_reflex, params: { length: $l_pend, target: $xcom_target } }
       forward_velocity_right: { kind: xcom_reflex, params: { length: $l_pend, gain: $fv_gain } }
       forward_velocity_target_right: { kind: sum }
       velocity_xcom_right: { kind: gain, params: { k: $inv_omega0 / 1 s } }
@@ -641,6 +645,10 @@ connections:
   - lower_trunk.lock_hip_left.tau -> left_leg.tau_hip_y.u
   # spinal cord, left: Balance Ankle Pitch (stand), Forward Velocity (phases 1 & 2)
   - walking_phase.stand.a -> spinal_cord.balance_ankle_pitch_left.s
+  - brain.terminated.a -> spinal_cord.balance_ankle_pitch_gain_after.u
+  - spinal_cord.balance_ankle_pitch_gain_after.y -> spinal_cord.balance_ankle_pitch_gain.u
+  - spinal_cord.balance_ankle_pitch_gain.y -> spinal_cord.balance_ankle_pitch_left.gain
+  - spinal_cord.balance_ankle_pitch_gain.y -> spinal_cord.balance_ankle_pitch_right.gain
   - robot.com_x_l -> spinal_cord.balance_ankle_pitch_left.d
   - robot.com_vx -> spinal_cord.balance_ankle_pitch_left.d_dot
   - spinal_cord.balance_ankle_pitch_left.tau -> left_leg.tau_ankle_y.u

@@ -203,7 +203,7 @@ fn walking_termination_ends_standing_with_both_feet_loaded() {
     // closing step beside the stance foot, then Stand), run to 8 s. Everything judged is
     // measured by the plant in the physics world (scripts/b4lc_terminate.sh surveys stop times
     // across the gait cycle). Measured from 3 s: Stand takes over at 5.60 s; the CoM then sways
-    // between the feet, at most 0.24 m/s in 6–7 s and 0.04 m/s in 7–8 s.
+    // between the feet, at most 0.24 m/s in 6–7 s and 0.05 m/s in 7–8 s.
     let p = network();
     let slot = |path: &str| slot(&p, path);
     let walking = p
