@@ -15,8 +15,8 @@ n=${2:-10}
 step=${3:-0.059}
 shift $(( $# < 3 ? $# : 3 ))
 spinet=${SPINET:-target/release/spinet}
-network=${NETWORK:-networks/b4lc.yaml}
-after=${AFTER:-16}       # s run after the stop   # a variant of the network (a copy needs lib/ beside it)
+network=${NETWORK:-networks/b4lc.yaml}   # a variant of the network (a copy needs lib/ beside it)
+after=${AFTER:-16}                       # seconds run after the stop
 jobs=${JOBS:-2}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
