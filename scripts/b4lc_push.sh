@@ -4,6 +4,7 @@
 # +x, left: +y, right: −y); each run walks 30 s and the plant's report says whether it fell.
 #   bash scripts/b4lc_push.sh behind [FORCE] [N] [STEP_S] [EXTRA spinet options…]
 #   bash scripts/b4lc_push.sh behind 300 10 0.058
+# NETWORK: the network file (default networks/b4lc.yaml; a variant for a survey)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:?front, behind, left or right}
@@ -19,16 +20,17 @@ case $dir in
   *) echo "direction: front, behind, left or right" >&2; exit 2 ;;
 esac
 spinet=${SPINET:-target/release/spinet}
+network=${NETWORK:-networks/b4lc.yaml}
 jobs=${JOBS:-2}
 one() {
   local at=$1; shift
   local r
-  r=$(nice -n 10 "$spinet" run networks/b4lc.yaml --duration 30s --no-plot --set "push_at=$at s" "$@" 2>&1 |
+  r=$(nice -n 10 "$spinet" run "$network" --duration 30s --no-plot --set "push_at=$at s" "$@" 2>&1 |
       grep -E "^robot: (falls|fall_time) =" | sed 's/^robot: //; s/ = /=/' | tr '\n' ' ')
   echo "push at $at s: $r"
 }
 export -f one
-export spinet
+export spinet network
 for k in $(seq 0 $((n - 1))); do python3 -c "print(round(${START:-20} + $k * $step, 3))"; done |
   xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {} "${set_push[@]}" "$@" | sort -k3 -n | tee /dev/stderr |
   grep -c "falls=0" | sed "s|^|$dir $force N: survived |; s|$| of $n|"
