@@ -44,10 +44,13 @@ params:
   push_width: 100 ms
   push_period: 100000 s     # a push every this long from push_at (the EM rollouts' series of pushes)
   # Push recovery (seed 000 L863–L876, issue 16 result 3): RBF policies a = θᵀΦ(s) of the
-  # CoM's forward overspeed s = v − v_cmd, one per joint (stance hip Y, knee, ankle Y), learnt by
-  # `spinet optimize --method em` (scripts/b4lc_push_em.sh); weights 0 (the default) = off
+  # CoM's forward overspeed s = v − v_cmd, one per joint (stance hip Y, knee, ankle Y); their
+  # weights θ (in group push_recovery) are what `spinet optimize --method em` learnt
+  # (scripts/b4lc_push_em.sh, docs/b4lc/push_em_theta.yaml); --set-file docs/b4lc/push_untrained.yaml = off
   pr_centres: [0.3, 0.5, 0.7, 0.9, 1.1]   # m/s of overspeed (plain numbers: rbf_policy states are)
   pr_width: 0.12            # m/s, σ of each centre
+  pr_v_max: 1 m/s           # the policies act up to this speed command (they were learnt at v_cmd 1 m/s; at 1.2 m/s the hand-tuned gait then fell in 4 of 4 60 s walks, without them in 0 of 4)
+  pr_v_off: 2 mm/s          # and are off from this far above it (a steep ramp: exactly 1 at pr_v_max, 0 beyond)
   pr_sigma_s: 0.3           # m/s: the reward's width along the sagittal speed error (σ_s)
   pr_sigma_l: 0.3           # m/s: and along the lateral CoM speed (σ_l)
   # XcoM (Hof): ω0 = √(g/l), l the CoM height above the ankle
@@ -400,10 +403,20 @@ modules:
     modules:
       neg_v_cmd: { kind: gain, params: { k: -1 } }
       overspeed: { kind: sum }            # s = v − v_cmd (m/s): the CoM's forward speed over the walking units' command
-      # the policies, between the phases and the reflexes: torque (N·m) = θᵀΦ(s), on the stance leg only
-      hip: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width] } }
-      knee: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width] } }
-      ankle: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width] } }
+      # the policies, between the phases and the reflexes: torque (N·m) = θᵀΦ(s), on the stance leg
+      # only, only while Walk is active (a termination brakes the command to 0, and the overspeed
+      # s = v would then drive them at their largest centres) and only up to the speed command
+      # they were learnt at (pr_v_max); θ as EM learnt it (seed 1)
+      hip: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width],
+        w0: -1.4386652459679095, w1: -5.441697555760796, w2: -0.7755902455413856, w3: -10.763154429515145, w4: 6.463111095458656 } }
+      knee: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width],
+        w0: 3.7983735469223032, w1: 1.0347072061743743, w2: 9.833742960230003, w3: -0.4339799511058315, w4: 26.216806611845875 } }
+      ankle: { kind: rbf_policy, params: { centres: $pr_centres, widths: [$pr_width],
+        w0: 14.8399230395227, w1: -1.0662877559289057, w2: 7.8737907632543545, w3: -1.2769631420604566, w4: 2.500955129485733 } }
+      neg_v_over: { kind: gain, params: { k: -1 m/s / $pr_v_off } }   # −v_cmd / pr_v_off (v_cmd in m/s)
+      v_over: { kind: sum, params: { bias: 2 + $pr_v_max / $pr_v_off } }   # 2 − (v_cmd − pr_v_max)/pr_v_off
+      learnt_speed: { kind: clamp }       # 1 up to pr_v_max, 0 from pr_v_max + pr_v_off
+      on: { kind: product }               # and Walk active
       hip_left: { kind: product }
       hip_right: { kind: product }
       knee_left: { kind: product }
@@ -435,6 +448,17 @@ connections:
   - push_recovery.overspeed.y -> push_recovery.hip.s0
   - push_recovery.overspeed.y -> push_recovery.knee.s0
   - push_recovery.overspeed.y -> push_recovery.ankle.s0
+  - brain.v_cmd.y -> push_recovery.neg_v_over.u
+  - push_recovery.neg_v_over.y -> push_recovery.v_over.u
+  - push_recovery.v_over.y -> push_recovery.learnt_speed.u
+  - push_recovery.learnt_speed.y -> push_recovery.on.u
+  - brain.walk.a -> push_recovery.on.u
+  - push_recovery.on.y -> push_recovery.hip_left.u
+  - push_recovery.on.y -> push_recovery.hip_right.u
+  - push_recovery.on.y -> push_recovery.knee_left.u
+  - push_recovery.on.y -> push_recovery.knee_right.u
+  - push_recovery.on.y -> push_recovery.ankle_left.u
+  - push_recovery.on.y -> push_recovery.ankle_right.u
   - push_recovery.hip.a -> push_recovery.hip_left.u
   - robot.contact_l -> push_recovery.hip_left.u
   - push_recovery.hip.a -> push_recovery.hip_right.u

@@ -27,7 +27,9 @@ spinet=${SPINET:-target/release/spinet}
 duration=${DURATION:-13s}
 min_steps=${MIN_STEPS:-30}
 objective=${OBJECTIVE:-'1.679e-4*robot.ankle_torque_cycle + 8.425e-5*robot.hip_torque_cycle + 1.3985*robot.xcom_path_cycle + 44.25*robot.speed_sq_error'}
-nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso \
+# The motor patterns are searched on the network without its push-recovery reflexes (as when
+# the committed points were found); the set-file written keeps them off.
+nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso --set-file docs/b4lc/push_untrained.yaml \
   --param "propel_amp=23 N·m:43 N·m" --param "propel_t1=140 ms:260 ms" \
   --param "propel_t2=270 ms:400 ms" --param "propel_t3=410 ms:560 ms" \
   --param "lift_amp=-120 N·m:-65 N·m" --param "lift_t1=25 ms:90 ms" \
@@ -38,4 +40,5 @@ nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso \
   --constraint "robot.steps>=$min_steps" \
   --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
   --jobs 2 --out "$out" "$@"
-cp "$out/best.yaml" "docs/b4lc/$name.yaml"
+{ cat "$out/best.yaml"; echo "# searched with the push-recovery reflexes off (scripts pass docs/b4lc/push_untrained.yaml), so they stay off:"
+  grep '^push_recovery\.' docs/b4lc/push_untrained.yaml; } > "docs/b4lc/$name.yaml"

@@ -9,6 +9,8 @@
 # a different moment of the stride, 3.058 s being 5.2 strides). The return is R = ∫ r dt from the
 # first push, r = exp(−½((v − v_cmd)/σ_s)² − ½(v_y/σ_l)²); a fall ends the rollout and keeps
 # the return earned until then (`--score-falls`), so surviving more pushes scores more.
+# The warm-up walks untrained (docs/b4lc/push_untrained.yaml: every weight 0), as it did when
+# the network's default θ (docs/b4lc/push_em_theta.yaml) was learnt; θ₀ = 0, the ranges' middle.
 # Writes OUT/theta.yaml (θ after the last update; a --set-file) and OUT/best.yaml.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +25,7 @@ for joint in hip knee ankle; do
   for w in 0 1 2 3 4; do params+=(--param "push_recovery.$joint.w$w=-$range:$range"); done
 done
 "$spinet" optimize networks/b4lc.yaml --method em "${params[@]}" \
-  --maximize push_recovery.return.y --score-falls \
+  --maximize push_recovery.return.y --score-falls --set-file docs/b4lc/push_untrained.yaml \
   --set "push_x=$force" --set "push_period=${PERIOD:-3.058}s" \
   --from 19.9s --duration "${DURATION:-30}s" \
   --iterations "$iterations" --rollouts-per-iteration 8 --best 4 --sigma "${SIGMA:-0.05}" --sigma-decay 0.95 \

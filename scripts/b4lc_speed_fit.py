@@ -47,7 +47,8 @@ def main(argv):
         runs.append((float(m.group(1)), read_set(f)))
     runs.sort()
     xs = [v for v, _ in runs]
-    names = list(runs[0][1])
+    # the gait's parameters; the push-recovery weights are only switched off in these files
+    names = [n for n in runs[0][1] if not n.startswith("push_recovery.")]
     if not as_yaml:
         print("| parameter | " + " | ".join(f"v {v:g}" for v in xs)
               + " | intercept a | slope b (per m/s) | R² |")

@@ -43,7 +43,9 @@ for v in "${speeds[@]}"; do
   out=out/b4lc/$tag/v$v
   # ranges: result 1's widened downwards (T's) and upwards (amplitudes) for the speed range,
   # the T's of each pattern kept ordered by disjoint ranges
+  # (on the network without its push-recovery reflexes; the set-file written keeps them off)
   nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso --set "v_cmd=$v" \
+    --set-file docs/b4lc/push_untrained.yaml \
     --param "propel_amp=20 N·m:60 N·m" --param "propel_t1=100 ms:260 ms" \
     --param "propel_t2=265 ms:400 ms" --param "propel_t3=405 ms:560 ms" \
     --param "lift_amp=-140 N·m:-60 N·m" --param "lift_t1=20 ms:90 ms" \
@@ -54,5 +56,6 @@ for v in "${speeds[@]}"; do
     --constraint "robot.steps>=$min_steps" \
     --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
     --jobs 2 --out "$out"
-  cp "$out/best.yaml" "$dest/${tag}_v$v.yaml"
+  { cat "$out/best.yaml"; echo "# searched with the push-recovery reflexes off (scripts pass docs/b4lc/push_untrained.yaml), so they stay off:"
+    grep '^push_recovery\.' docs/b4lc/push_untrained.yaml; } > "$dest/${tag}_v$v.yaml"
 done

@@ -11,3 +11,19 @@ wa_amp: -33.300489222219824 N·m
 wa_t1: 35.84266826748979 ms
 wa_t2: 140.0 ms
 wa_t3: 207.19465987576922 ms
+# searched with the push-recovery reflexes off (scripts pass docs/b4lc/push_untrained.yaml), so they stay off:
+push_recovery.hip.w0: 0
+push_recovery.hip.w1: 0
+push_recovery.hip.w2: 0
+push_recovery.hip.w3: 0
+push_recovery.hip.w4: 0
+push_recovery.knee.w0: 0
+push_recovery.knee.w1: 0
+push_recovery.knee.w2: 0
+push_recovery.knee.w3: 0
+push_recovery.knee.w4: 0
+push_recovery.ankle.w0: 0
+push_recovery.ankle.w1: 0
+push_recovery.ankle.w2: 0
+push_recovery.ankle.w3: 0
+push_recovery.ankle.w4: 0

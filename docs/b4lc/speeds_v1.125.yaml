@@ -17,3 +17,19 @@ place_kd: 0.19742043529938083 rad/m
 fv_gain: -274.92263296634275 N
 propel_com: 6.164702203531067 cm
 trunk_lean: -0.007172249179164636 rad
+# searched with the push-recovery reflexes off (scripts pass docs/b4lc/push_untrained.yaml), so they stay off:
+push_recovery.hip.w0: 0
+push_recovery.hip.w1: 0
+push_recovery.hip.w2: 0
+push_recovery.hip.w3: 0
+push_recovery.hip.w4: 0
+push_recovery.knee.w0: 0
+push_recovery.knee.w1: 0
+push_recovery.knee.w2: 0
+push_recovery.knee.w3: 0
+push_recovery.knee.w4: 0
+push_recovery.ankle.w0: 0
+push_recovery.ankle.w1: 0
+push_recovery.ankle.w2: 0
+push_recovery.ankle.w3: 0
+push_recovery.ankle.w4: 0
