@@ -321,6 +321,20 @@ impl Module for B4lc {
     }
 }
 
+impl B4lc {
+    /// One tick of physics only: the joint torques `tau` clamped at the table's maxima, no push,
+    /// no sensing or gait bookkeeping (the baseline of benches/b4lc.rs).
+    pub fn drive(&mut self, tau: &[f64; NJ]) {
+        let tau = std::array::from_fn(|i| tau[i].clamp(-JOINTS[i].max, JOINTS[i].max));
+        self.body.step(&tau, (0.0, 0.0));
+    }
+
+    /// Whether the robot has fallen (the `fallen` output).
+    pub fn has_fallen(&self) -> bool {
+        self.track.fallen
+    }
+}
+
 #[cfg(test)]
 #[path = "tests.rs"]
 mod tests;
