@@ -18,7 +18,9 @@ pub fn register(r: &mut Registry) {
 /// event or not. A phase lasts at least `min_time`; at most one transition per tick;
 /// none while ι = 0. Outputs p_k = ι in the current phase, else 0 (activities for the
 /// phase's behaviors), `phase` = current index. Transitions are decided in update from
-/// this tick's inputs, so two machines can be wired to each other's `phase`.
+/// this tick's inputs, so two machines can be wired to each other's `phase`. A rise of
+/// `reset` above 0.5 puts the machine into its `initial` phase (the entry phase, e.g. for
+/// walking again after a termination), where it then goes on as from t = 0.
 #[derive(Kind)]
 #[kind(name = "phase_machine", family = "phase", behavior, stateful)]
 pub struct PhaseMachine {
@@ -28,6 +30,9 @@ pub struct PhaseMachine {
     /// phase index of the other leg's machine (its `phase` output); −1 = none
     #[input(default = -1.0)]
     other: Slot,
+    /// rising above 0.5: enter the `initial` phase
+    #[input(default = 0.0)]
+    reset: Slot,
     /// activity of phase k: ι while in it, else 0
     #[output(indexed = "phases", activity)]
     p: Vec<Slot>,
@@ -66,6 +71,9 @@ pub struct PhaseMachine {
     time_in: f64,
     #[state]
     transitions: u64,
+    /// `reset` was > 0.5 in the last update (a rise is an edge).
+    #[state]
+    held: bool,
 }
 
 /// A per-phase list: empty means `fill` for every phase, else one entry per phase.
@@ -124,6 +132,14 @@ impl Behavior for PhaseMachine {
     }
 
     fn update(&mut self, s: &mut Signals, iota: f64) {
+        let reset = s.get(self.reset) > 0.5;
+        let rose = reset && !self.held;
+        self.held = reset;
+        if rose {
+            self.k = self.initial;
+            self.time_in = 0.0;
+            return;
+        }
         let k = self.k;
         // The other machine's phase, rounded; NaN or negative means "none".
         let o = s.get(self.other);
@@ -236,6 +252,25 @@ mod tests {
         h.ticks(3);
         assert_eq!(h.get("phase"), 0.0); // ι = 0: frozen
         assert_eq!(h.get("p0"), 0.0);
+    }
+
+    #[test]
+    fn a_rising_reset_enters_the_initial_phase() {
+        let mut h = machine(&[("initial", Integer(1)), ("min_time", Number(0.05))]);
+        h.set("e1", 0.4); // phase 1 → 2 once min_time has passed (the 6th update)
+        h.ticks(7);
+        assert_eq!(h.get("phase"), 2.0);
+        h.set("reset", 1.0);
+        h.tick(); // the rise: back to phase 1, shown from the next tick
+        h.tick();
+        assert_eq!(h.get("phase"), 1.0);
+        assert_eq!((h.get("p1"), h.get("p2")), (1.0, 0.0));
+        // Held high it is no longer a reset: phase 1's event leaves it after min_time again.
+        h.ticks(5);
+        assert_eq!(h.get("phase"), 1.0);
+        h.tick();
+        assert_eq!(h.get("phase"), 2.0);
+        assert_eq!(h.report()[1], ("transitions".to_string(), 2.0));
     }
 
     #[test]
