@@ -504,6 +504,11 @@ connections:
   - walking_phase.foot_width.y -> walking_phase.half_width_left.u
   - walking_phase.half_width_left.y -> left_leg.stand_mid.u
   - { from: walking_phase.feet_together.a, to: brain.terminated.cond, delay: 1 }
+  # walking again after a termination: the initiation puts both phase machines back into their
+  # entry phases, and cyclic walking ends the terminated Stand's settings (as at the first start)
+  - brain.walking_initiation.a -> walking_phase.left.reset
+  - brain.walking_initiation.a -> walking_phase.right.reset
+  - brain.walking_cyclic.a -> brain.terminated.reset
   - brain.terminated.a -> left_leg.lat_mid_walk.i
   - brain.terminated.a -> left_leg.lat_mid_stand.s
   - brain.terminated.a -> right_leg.lat_mid_walk.i

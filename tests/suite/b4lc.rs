@@ -329,6 +329,51 @@ fn a_termination_hands_over_to_stand_only_with_the_xcom_over_the_feet_and_a_slow
     assert_eq!(e.get(slot("brain.walking_cyclic.a")), 0.0);
 }
 
+#[test]
+fn it_walks_again_after_a_termination() {
+    // Stop at 3 s (Stand from 6.18 s, as the termination test), Walk again at 8 s: the
+    // initiation puts both phase machines back into their entry phases and cyclic walking
+    // clears the terminated Stand's settings, so it starts as at t = 0. Measured by the plant
+    // from 8 s to 14 s: 17 steps, 5.03 m, no fall (docs/b4lc.md, "Walking again").
+    let p = network();
+    let slot = |path: &str| slot(&p, path);
+    let walking = p.param("brain.walking.value").unwrap();
+    let ticks = |s: f64| (s / p.dt).round() as u64;
+    let report = |e: &Executor, name: &str| {
+        let r: Vec<_> = e
+            .reports()
+            .into_iter()
+            .filter(|(i, _, _)| p.modules[*i].path == "robot")
+            .map(|(_, n, v)| (n, v))
+            .collect();
+        figure(&r, name)
+    };
+    let mut e = walked(&p, 3.0);
+    e.set(walking, 0.0);
+    for _ in ticks(3.0)..ticks(8.0) {
+        e.tick();
+    }
+    assert_eq!(e.get(slot("brain.stand.a")), 1.0, "not standing at 8 s");
+    assert_eq!(e.get(slot("brain.terminated.a")), 1.0);
+    let (steps, distance) = (report(&e, "steps"), report(&e, "distance"));
+    e.set(walking, 1.0);
+    for _ in ticks(8.0)..ticks(14.0) {
+        e.tick();
+        assert_eq!(e.get(slot("robot.fallen")), 0.0, "fell");
+    }
+    let (steps, distance) = (
+        report(&e, "steps") - steps,
+        report(&e, "distance") - distance,
+    );
+    eprintln!("walking again, 8–14 s: {steps} steps, {distance:.2} m");
+    assert_eq!(e.get(slot("brain.walking_cyclic.a")), 1.0);
+    assert_eq!(e.get(slot("brain.terminated.a")), 0.0);
+    assert!(
+        steps >= 12.0 && distance > 3.0,
+        "{steps} steps, {distance} m"
+    );
+}
+
 /// `spinet run` with `args` (after `run networks/b4lc.yaml`), which must succeed: its whole
 /// printout (stdout and stderr) and the plant's report (the `robot: NAME = VALUE` lines).
 fn run_cli(args: &[&str]) -> (String, Vec<(String, f64)>) {
