@@ -50,7 +50,7 @@ params:
   pr_centres: [0.3, 0.5, 0.7, 0.9, 1.1]   # m/s of overspeed (plain numbers: rbf_policy states are)
   pr_width: 0.12            # m/s, σ of each centre
   pr_v_max: 1 m/s           # the policies act up to this speed command (they were learnt at v_cmd 1 m/s; at 1.2 m/s the hand-tuned gait then fell in 4 of 4 60 s walks, without them in 0 of 4)
-  pr_v_off: 2 mm/s          # and are off from this far above it (a steep ramp: exactly 1 at pr_v_max, 0 beyond)
+  pr_v_off: 2 mm/s          # a steep ramp: exactly 1 up to pr_v_max + pr_v_off, 0 from pr_v_max + 2·pr_v_off (the margin keeps it exactly 1 at pr_v_max whatever the rounding)
   pr_sigma_s: 0.3           # m/s: the reward's width along the sagittal speed error (σ_s)
   pr_sigma_l: 0.3           # m/s: and along the lateral CoM speed (σ_l)
   # XcoM (Hof): ω0 = √(g/l), l the CoM height above the ankle
@@ -415,7 +415,7 @@ modules:
         w0: 14.8399230395227, w1: -1.0662877559289057, w2: 7.8737907632543545, w3: -1.2769631420604566, w4: 2.500955129485733 } }
       neg_v_over: { kind: gain, params: { k: -1 m/s / $pr_v_off } }   # −v_cmd / pr_v_off (v_cmd in m/s)
       v_over: { kind: sum, params: { bias: 2 + $pr_v_max / $pr_v_off } }   # 2 − (v_cmd − pr_v_max)/pr_v_off
-      learnt_speed: { kind: clamp }       # 1 up to pr_v_max, 0 from pr_v_max + pr_v_off
+      learnt_speed: { kind: clamp }       # into [0, 1]: 1 up to pr_v_max + pr_v_off, 0 from pr_v_max + 2·pr_v_off
       on: { kind: product }               # and Walk active
       hip_left: { kind: product }
       hip_right: { kind: product }
