@@ -8,8 +8,17 @@ use spinet_engine::kind::{ParamValue, Slot};
 use spinet_engine::{compile_file, compile_str, Executor, Options, Program};
 
 fn network() -> Program {
+    compiled(Vec::new())
+}
+
+/// networks/b4lc.yaml with `overrides` (`--set` pairs).
+fn compiled(overrides: Vec<(String, String)>) -> Program {
     let path = root().join("networks/b4lc.yaml");
-    let c = compile_file(&path, &registry(), &Options::default());
+    let opts = Options {
+        overrides,
+        ..Options::default()
+    };
+    let c = compile_file(&path, &registry(), &opts);
     let text = c.render();
     c.result.unwrap_or_else(|_| panic!("{text}"))
 }
@@ -25,14 +34,7 @@ fn untrained() -> Program {
         .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
         .collect::<Vec<_>>();
     assert_eq!(overrides.len(), 15, "{set}");
-    let path = root().join("networks/b4lc.yaml");
-    let opts = Options {
-        overrides,
-        ..Options::default()
-    };
-    let c = compile_file(&path, &registry(), &opts);
-    let text = c.render();
-    c.result.unwrap_or_else(|_| panic!("{text}"))
+    compiled(overrides)
 }
 
 /// An executor of the network after `seconds` of it.
