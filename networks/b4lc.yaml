@@ -36,6 +36,7 @@ params:
   stand_floor: 0.6          # Stiffness Control: the Stand holders' share when Stand takes over from walking
   stand_rise: 0.3 s         # Stiffness Control: time constant of the rise to full stiffness
   init_load: 0.9          # (by hand, on the outcome) initiation: the right foot's load share that starts the first step
+  init_load_again: 0.8    # the same when walking again after a termination (the stances it leaves reach ≈ 0.83)
   lat_shift: 8.5 cm         # initiation: lateral XcoM target shift onto the right foot
   # a push on the torso's CoM (the issue's skill 4: 300 N for 0.1 s while walking); 0 = none
   push_x: 0                 # N, forward + (pulse amplitudes are plain numbers)
@@ -182,6 +183,9 @@ modules:
       walk: { kind: behavior, params: { stimulation: enabled } }
       walking_initiation: { kind: sequence_stimulator }
       walking_cyclic: { kind: sequence_stimulator, params: { threshold: $init_load } }
+      again_boost: { kind: gain, params: { k: $init_load / $init_load_again - 1 } }
+      again_scale: { kind: sum, params: { bias: 1 } }
+      start_load: { kind: product }     # the right foot's load share, × init_load / init_load_again after a termination
       # Walking Termination: active while cyclic walking goes on without Walk (a = ι = cyclic·(1 − walk));
       # it keeps Walking Cyclic stimulated until the closing step has ended on both feet
       walking_termination: { kind: behavior }
@@ -520,7 +524,11 @@ connections:
   - brain.walking_initiation.a -> walking_phase.walking_initiation_right.s
   - walking_phase.init_shift.y -> walking_phase.walking_initiation_right.u
   - brain.walking_cyclic.a -> walking_phase.spg_walking.s
-  - robot.load_frac_r -> brain.walking_cyclic.cond
+  - robot.load_frac_r -> brain.start_load.u
+  - brain.terminated.a -> brain.again_boost.u
+  - brain.again_boost.y -> brain.again_scale.u
+  - brain.again_scale.y -> brain.start_load.u
+  - brain.start_load.y -> brain.walking_cyclic.cond
   # spine and arms
   - robot.trunk_roll -> lower_trunk.balance_spine_x.angle
   - robot.trunk_roll_rate -> lower_trunk.balance_spine_x.omega

@@ -336,7 +336,7 @@ fn it_walks_again_after_a_termination() {
     // Stop at 3 s (Stand from 6.18 s, as the termination test), Walk again at 8 s: the
     // initiation puts both phase machines back into their entry phases and cyclic walking
     // clears the terminated Stand's settings, so it starts as at t = 0. Measured by the plant
-    // from 8 s to 14 s: 17 steps, 5.03 m, no fall (docs/b4lc.md, "Walking again").
+    // from 8 s to 14 s: 18 steps, 5.16 m, no fall (docs/b4lc.md, "Walking again").
     let p = network();
     let slot = |path: &str| slot(&p, path);
     let walking = p.param("brain.walking.value").unwrap();
