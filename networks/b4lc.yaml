@@ -182,10 +182,10 @@ modules:
       stand: { kind: behavior, params: { stimulation: enabled } }
       walk: { kind: behavior, params: { stimulation: enabled } }
       walking_initiation: { kind: sequence_stimulator }
-      walking_cyclic: { kind: sequence_stimulator, params: { threshold: $init_load } }
-      again_boost: { kind: gain, params: { k: $init_load / $init_load_again - 1 } }
-      again_scale: { kind: sum, params: { bias: 1 } }
-      start_load: { kind: product }     # the right foot's load share, × init_load / init_load_again after a termination
+      walking_cyclic: { kind: sequence_stimulator }   # its threshold is start_load's
+      # the load share that starts Walking Cyclic: init_load, init_load_again after a termination
+      start_load: { kind: sum, params: { bias: $init_load } }
+      start_load_again: { kind: gain, params: { k: $init_load_again - $init_load } }
       # Walking Termination: active while cyclic walking goes on without Walk (a = ι = cyclic·(1 − walk));
       # it keeps Walking Cyclic stimulated until the closing step has ended on both feet
       walking_termination: { kind: behavior }
@@ -524,11 +524,10 @@ connections:
   - brain.walking_initiation.a -> walking_phase.walking_initiation_right.s
   - walking_phase.init_shift.y -> walking_phase.walking_initiation_right.u
   - brain.walking_cyclic.a -> walking_phase.spg_walking.s
-  - robot.load_frac_r -> brain.start_load.u
-  - brain.terminated.a -> brain.again_boost.u
-  - brain.again_boost.y -> brain.again_scale.u
-  - brain.again_scale.y -> brain.start_load.u
-  - brain.start_load.y -> brain.walking_cyclic.cond
+  - robot.load_frac_r -> brain.walking_cyclic.cond
+  - brain.terminated.a -> brain.start_load_again.u
+  - brain.start_load_again.y -> brain.start_load.u
+  - brain.start_load.y -> brain.walking_cyclic.threshold
   # spine and arms
   - robot.trunk_roll -> lower_trunk.balance_spine_x.angle
   - robot.trunk_roll_rate -> lower_trunk.balance_spine_x.omega

@@ -19,9 +19,9 @@ pub struct SequenceStimulator {
     /// > 0.5 clears the latch
     #[input(default = 0.0)]
     reset: Slot,
-    /// cond must exceed this
-    #[param(default = 0.5)]
-    threshold: f64,
+    /// cond must exceed this (bindable: a network can move it, e.g. after a termination)
+    #[param(default = 0.5, bindable)]
+    threshold: Slot,
     /// minimal predecessor activity
     #[param(default = 0.5)]
     prev_min: f64,
@@ -36,7 +36,7 @@ pub struct SequenceStimulator {
 
 impl SequenceStimulator {
     fn fires(&self, s: &Signals) -> bool {
-        s.get(self.cond) > self.threshold && unit(s.get(self.prev)) >= self.prev_min
+        s.get(self.cond) > s.get(self.threshold) && unit(s.get(self.prev)) >= self.prev_min
     }
 }
 
@@ -94,5 +94,23 @@ mod tests {
         h.set("reset", 0.0);
         h.tick();
         close(h.get("a"), 0.0);
+    }
+
+    #[test]
+    fn a_driven_threshold_moves_the_condition() {
+        let mut h = Harness::new(&SequenceStimulator::decl(), &[], 0.001).unwrap();
+        h.set("s", 1.0);
+        h.set("cond", 0.7);
+        h.tick();
+        close(h.get("a"), 1.0); // 0.7 > the default 0.5
+        h.set("reset", 1.0);
+        h.set("threshold", 0.8);
+        h.tick(); // cleared in this update; 0.7 no longer exceeds 0.8
+        h.set("reset", 0.0);
+        h.tick();
+        close(h.get("a"), 0.0);
+        h.set("threshold", 0.6);
+        h.tick();
+        close(h.get("a"), 1.0);
     }
 }
