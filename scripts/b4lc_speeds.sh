@@ -15,6 +15,12 @@
 # writes out/b4lc/speeds/v<V>/ (log, best.yaml) and docs/b4lc/speeds_v<V>.yaml (PARAMS=12:
 # out/b4lc/speeds12/, docs/b4lc/speeds/speeds12_v<V>.yaml); then
 #   python3 scripts/b4lc_speed_fit.py docs/b4lc/speeds_v*.yaml
+# FROM_V=1.25 (docs/b4lc.md, "A speed change upwards"): every rollout starts instead from the
+# fit (docs/b4lc/speeds_fit.yaml) walking at v_cmd FROM_V for FROM (25s) and runs at v_cmd V from
+# then on (rollouts of DURATION 30s): the command is `brain.v_cmd.value`, given a range 1e-5 wide so that the warm-up runs
+# at FROM_V and each rollout at V. Writes out/b4lc/speeds_from<FROM_V>/v<V>/ only, then walks
+# the best point 60 s after the same warm-up (`--at`) and prints the 5 s windows' command and
+# speed and the plant's falls and gait figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 particles=${1:-16}
@@ -24,7 +30,7 @@ shift $(( $# < 3 ? $# : 3 ))
 speeds=("$@")
 [ ${#speeds[@]} -gt 0 ] || speeds=(0.625 0.875 1.125 1.375 1.625)
 spinet=${SPINET:-target/release/spinet}
-duration=${DURATION:-16s}
+duration=${DURATION:-$([ -z "${FROM_V:-}" ] && echo 16s || echo 30s)}
 min_steps=${MIN_STEPS:-35}
 objective=${OBJECTIVE:-"$(cat scripts/b4lc_objective22.txt)"}
 nparams=${PARAMS:-18}
@@ -39,13 +45,22 @@ else
   tag=speeds$nparams
   dest=docs/b4lc/speeds
 fi
+from_v=${FROM_V:-}
+from=${FROM:-25s}
+[ -z "$from_v" ] || tag=speeds_from$from_v
 for v in "${speeds[@]}"; do
   out=out/b4lc/$tag/v$v
+  if [ -n "$from_v" ]; then
+    start=(--set "v_cmd=$from_v" --set-file docs/b4lc/speeds_fit.yaml --from "$from"
+      --param "brain.v_cmd.value=$v:$(awk -v v="$v" 'BEGIN { print v + 1e-5 }')")
+  else
+    start=(--set "v_cmd=$v" --set-file docs/b4lc/push_untrained.yaml)
+  fi
   # ranges: result 1's widened downwards (T's) and upwards (amplitudes) for the speed range,
   # the T's of each pattern kept ordered by disjoint ranges
-  # (on the network without its push-recovery reflexes; the set-file written keeps them off)
-  nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso --set "v_cmd=$v" \
-    --set-file docs/b4lc/push_untrained.yaml \
+  # (on the network without its push-recovery reflexes; the set-file written keeps them off.
+  # FROM_V: with them, but they act only up to pr_v_max 1 m/s)
+  nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso "${start[@]}" \
     --param "propel_amp=20 N·m:60 N·m" --param "propel_t1=100 ms:260 ms" \
     --param "propel_t2=265 ms:400 ms" --param "propel_t3=405 ms:560 ms" \
     --param "lift_amp=-140 N·m:-60 N·m" --param "lift_t1=20 ms:90 ms" \
@@ -56,6 +71,17 @@ for v in "${speeds[@]}"; do
     --constraint "robot.steps>=$min_steps" \
     --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
     --jobs 2 --out "$out"
+  if [ -n "$from_v" ]; then
+    changes="${from%s} s:$(grep -v '^#' "$out/best.yaml" | sed 's/: /=/' | paste -sd, -)"
+    "$spinet" run networks/b4lc.yaml "${start[@]:0:4}" --at "$changes" \
+      --duration "$(( ${from%s} + 60 ))s" --plot "$out/walk" --trace-every 10 > "$out/walk.txt"
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "time") ct = i; if ($i == "robot.com_vx") cv = i; if ($i == "brain.v_cmd.y") cc = i } next }
+      { w = int($ct / 5); n[w]++; v[w] += $cv; c[w] += $cc; if (w > last) last = w }
+      END { for (w = 0; w <= last; w++) if (n[w] > 0) printf "%3d-%3d s  v_cmd %.3f  speed %.3f\n", 5 * w, 5 * w + 5, c[w] / n[w], v[w] / n[w] }' \
+      "$out/walk/trace.csv"
+    grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_time_mean) ' "$out/walk.txt" || true
+    continue
+  fi
   { cat "$out/best.yaml"; echo "# searched with the push-recovery reflexes off (scripts pass docs/b4lc/push_untrained.yaml), so they stay off:"
     grep '^push_recovery\.' docs/b4lc/push_untrained.yaml; } > "$dest/${tag}_v$v.yaml"
 done
