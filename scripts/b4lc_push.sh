@@ -4,7 +4,8 @@
 # +x, left: +y, right: −y); each run walks 30 s and the plant's report says whether it fell.
 #   bash scripts/b4lc_push.sh behind [FORCE] [N] [STEP_S] [EXTRA spinet options…]
 #   bash scripts/b4lc_push.sh behind 300 10 0.058
-# NETWORK: the network file (default networks/b4lc.yaml; a variant for a survey)
+# NETWORK: the network file (default networks/b4lc.yaml; a variant for a survey); JOBS: runs in
+# parallel (default 2). Prints one line per push time, then the count that did not fall.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:?front, behind, left or right}
@@ -32,5 +33,5 @@ one() {
 export -f one
 export spinet network
 for k in $(seq 0 $((n - 1))); do python3 -c "print(round(${START:-20} + $k * $step, 3))"; done |
-  xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {} "${set_push[@]}" "$@" | sort -k3 -n | tee /dev/stderr |
-  grep -c "falls=0" | sed "s|^|$dir $force N: survived |; s|$| of $n|"
+  xargs -P "$jobs" -I{} bash -c 'one "$@"' _ {} "${set_push[@]}" "$@" | sort -k3 -n |
+  awk -v what="$dir $force N" -v n="$n" '{ print } /falls=0/ { k++ } END { printf "%s: survived %d of %d\n", what, k, n }'
