@@ -21,13 +21,21 @@ params:
   # the hips, where the waist rod joins them), the ground's slope and μ.
   push: 0 N
   push_height: 0.63 m
+  # 1: both controllers' model includes the push (J_pᵀ·F_push in hzd_feedback), as the seed's
+  # F_ext "includes the external force and torque applied on the highest robot point" (l. 170);
+  # 0: they are told nothing of it (how docs/rabbit.md's PI² table up to Dec 2026 was measured).
+  push_known: 1
+  # The torso's forward lean (rabbit_vc's `lean`, both bipeds; the plant starts on the leaned
+  # gait: q₁, q₂ + lean, q₅ − lean at t = 0): a backward push needs the CoM ahead of the feet.
+  lean: 0 rad
   slope: 0 deg
   friction: 0.75
   # The speed PI²'s cost `cost.y` tracks (docs/optimize.md "PI²-WG").
   v_des: 0.6 m/s
 modules:
-  robot: { kind: rabbit_quad, params: { friction: $friction, slope: $slope, rod_mass: 20 kg, rod_length: 1 m, rod_height: 0 m, f_ext_height: $push_height } }
+  robot: { kind: rabbit_quad, params: { friction: $friction, slope: $slope, rod_mass: 20 kg, rod_length: 1 m, rod_height: 0 m, f_ext_height: $push_height, b1_initial_q: [3.5227153072 rad + $lean, 3.1460353072 rad + $lean, 0.32509 rad, 0.30092 rad, -0.04145 rad - $lean], b2_initial_q: [3.5227153072 rad + $lean, 3.1460353072 rad + $lean, 0.32509 rad, 0.30092 rad, -0.04145 rad - $lean] } }
   push: { kind: constant, params: { value: $push / 2 N } }
+  told: { kind: constant, params: { value: $push * $push_known / 2 N } }
   # PI²'s cost rate q = (v₁ − v_des)² + (v₂ − v_des)² (the seed's speed feature, both bipeds
   # summed as the seed sums their costs), in (m/s)².
   v_des: { kind: constant, params: { value: -$v_des / 1 m/s } }
@@ -47,6 +55,8 @@ modules:
       theta_plus: 3.3187203072 rad
       theta_minus: 2.9541253072 rad
       force_height: 0 m
+      push_height: $push_height
+      lean: $lean
   vc2:
     template: rabbit_vc
     params:
@@ -57,6 +67,8 @@ modules:
       theta_plus: 3.3187203072 rad
       theta_minus: 2.9541253072 rad
       force_height: 0 m
+      push_height: $push_height
+      lean: $lean
 connections:
   - robot.b1_hip_l -> vc1.legs.hip_l
   - robot.b1_hip_r -> vc1.legs.hip_r
@@ -104,6 +116,8 @@ connections:
   - waist.f2_y -> vc2.fb.f_ext_y
   - push.y -> robot.b1_f_ext_x
   - push.y -> robot.b2_f_ext_x
+  - told.y -> vc1.fb.f_push_x
+  - told.y -> vc2.fb.f_push_x
   - robot.b1_vx -> e1.u
   - v_des.y -> e1.u
   - robot.b2_vx -> e2.u

@@ -13,7 +13,10 @@
 # falls. Environment: UPDATES (per stage, 30), DURATION (per rollout, 8s), CHECK (the final
 # runs, 80s), JOBS (2), OUT (out/quadruped_pi2), FRESH (learn stages again that exist),
 # NO_BUILD (use the release binary as it is, e.g. while a test run holds cargo's lock),
-# RETRY (how often a stage whose θ fell is approached again through the halfway value, 2).
+# RETRY (how often a stage whose θ fell is approached again through the halfway value, 2),
+# LEAN (the controllers' torso lean, `lean` of quadruped.yaml, e.g. `0.8 rad`; 0), FIRST (the
+# first stage's force in N or slope in deg; 10 or 1.5), PUSH_KNOWN (1: the controllers' model
+# includes the push, the seed's reading; 0: as the table before Dec 2026 was measured).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 UPDATES=${UPDATES:-30}
@@ -23,6 +26,8 @@ JOBS=${JOBS:-2}
 OUT=${OUT:-out/quadruped_pi2}
 [ -n "${NO_BUILD:-}" ] || cargo build --release --quiet
 SPINET=target/release/spinet
+# Every run of a scenario gets these (quadruped.yaml's parameters).
+COMMON=(--set "lean=${LEAN:-0 rad}" --set "push_known=${PUSH_KNOWN:-1}")
 
 # The seed's set-up: every Bezier coefficient of both controllers; Σ_d = (2, 3, 1, 5)·ρ for
 # stance hip, swing hip, stance knee, swing knee; each biped's noise projected on its phase.
@@ -40,10 +45,10 @@ done
 # small (20 N steps lost the gait: the next stage's θ fell and PI² settled on standing still).
 stages() {
   case $1 in
-    push-60) seq -f "push=-%gN" 10 5 60 ;;
-    push+80) seq -f "push=%gN" 10 5 80 ;;
-    slope-15) seq -f "slope=-%gdeg" 1.5 1.5 15 ;;
-    slope+15) seq -f "slope=%gdeg" 1.5 1.5 15 ;;
+    push-60) seq -f "push=-%gN" "${FIRST:-10}" 5 60 ;;
+    push+80) seq -f "push=%gN" "${FIRST:-10}" 5 80 ;;
+    slope-15) seq -f "slope=-%gdeg" "${FIRST:-1.5}" 1.5 15 ;;
+    slope+15) seq -f "slope=%gdeg" "${FIRST:-1.5}" 1.5 15 ;;
     *) echo "unknown scenario $1 (push-60, push+80, slope-15, slope+15, curves)" >&2; exit 2 ;;
   esac
 }
@@ -61,7 +66,7 @@ spaced() { sed -E 's/([0-9])([A-Za-z]+)$/\1 \2/' <<<"$1"; }
 theta_walks() {
   local dir=$1 value=$2 err=$3 mu=$4
   local out
-  out=$("$SPINET" run networks/quadruped.yaml --duration "$DURATION" --no-plot \
+  out=$("$SPINET" run networks/quadruped.yaml --duration "$DURATION" --no-plot "${COMMON[@]}" \
     --set "$(spaced "$value")" --set "friction=$mu" --set-file "$err" \
     --set-file "$dir/theta.yaml" 2>&1) || return 1
   grep -q '^robot: falls = 0$' <<<"$out"
@@ -93,7 +98,7 @@ scenario() {
     echo "== $name: stage $k, $(spaced "$s"), $(basename "$err" .yaml), μ $(friction "$name")"
     # A stage is kept only if it was learned at the same value from the same θ; else it and
     # every later stage (learned from it) are learned again.
-    local from="$s $DURATION $UPDATES ${prev[*]}"
+    local from="$s $DURATION $UPDATES ${COMMON[*]} ${prev[*]}"
     if [ -f "$dir/stage$k/theta.yaml" ] && [ -z "${FRESH:-}" ] &&
       [ "$(cat "$dir/stage$k/from" 2>/dev/null)" = "$from" ]; then
       echo "(kept from an earlier run; FRESH=1 learns it again)"
@@ -102,7 +107,7 @@ scenario() {
       for d in "$dir"/stage*; do
         if [ -d "$d" ] && [ "${d##*stage}" -ge "$k" ]; then rm -rf "$d"; fi
       done
-      "$SPINET" optimize networks/quadruped.yaml "${PI2[@]}" --set "$(spaced "$s")" \
+      "$SPINET" optimize networks/quadruped.yaml "${PI2[@]}" "${COMMON[@]}" --set "$(spaced "$s")" \
         --set "friction=$(friction "$name")" --set-file "$err" "${prev[@]}" \
         --out "$dir/stage$k" | tail -1 || true
       echo "$from" > "$dir/stage$k/from"
@@ -134,7 +139,7 @@ scenario() {
       local extra=("${prev[@]}") tag
       [ "$run" = flat ] && extra=()
       tag=$run-$(tr -c 'A-Za-z0-9.+-' _ <<<"$at")
-      "$SPINET" run networks/quadruped.yaml --duration "$CHECK" --set "$(spaced "$at")" \
+      "$SPINET" run networks/quadruped.yaml --duration "$CHECK" "${COMMON[@]}" --set "$(spaced "$at")" \
         --set "friction=$(friction "$name")" --set-file "$err" "${extra[@]}" \
         --plot "$dir/check-$tag" > "$dir/check-$tag.txt" 2>&1 || true
       echo "-- $run at $(spaced "$at"): $(report "$dir/check-$tag.txt")"
@@ -144,7 +149,7 @@ scenario() {
 
 if [ "${1:-}" = curves ]; then
   # The first stage of push-60 (−10 N from the flat gait, E1) learned 10 times.
-  "$SPINET" optimize networks/quadruped.yaml "${PI2[@]}" --set "push=-10 N" \
+  "$SPINET" optimize networks/quadruped.yaml "${PI2[@]}" "${COMMON[@]}" --set "push=-10 N" \
     --set-file scripts/quadruped_pi2/E1.yaml --repeat 10 --out "$OUT/curves" | tail -1
   exit
 fi

@@ -28,14 +28,16 @@ templates:
       max_torque: 150 N*m       # the seed's torque limit
       impact_force: 30 N        # a swing-foot normal force above this is a touchdown
       force_height: 0.63 m      # where f_ext acts: height above the hip on the torso (0.63 m: the head)
+      push_height: 0.63 m       # where a known push `fb.f_push_x/y` acts (0.63 m: the head)
+      lean: 0 rad               # added to both hips' constraints q1, q2: the torso leans forward by it (θ held)
     modules:
       legs: { kind: stance_leg, params: { force_threshold: $impact_force, s_min: 0.5 } }
       phase: { kind: hzd_phase, params: { theta_plus: $theta_plus, theta_minus: $theta_minus } }
-      b1: { kind: bezier, params: { coefficients: $alpha1 } }
-      b2: { kind: bezier, params: { coefficients: $alpha2 } }
+      b1: { kind: bezier, params: { coefficients: $alpha1, offset: $lean } }
+      b2: { kind: bezier, params: { coefficients: $alpha2, offset: $lean } }
       b3: { kind: bezier, params: { coefficients: $alpha3 } }
       b4: { kind: bezier, params: { coefficients: $alpha4 } }
-      fb: { kind: hzd_feedback, params: { kp: $kp, kd: $kd, max_torque: $max_torque, compensate_friction: $compensate_friction, force_height: $force_height } }
+      fb: { kind: hzd_feedback, params: { kp: $kp, kd: $kd, max_torque: $max_torque, compensate_friction: $compensate_friction, force_height: $force_height, push_height: $push_height } }
       route: { kind: leg_route }
     connections:
       - legs.q1 -> phase.q1

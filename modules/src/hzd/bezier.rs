@@ -25,6 +25,10 @@ pub struct Bezier {
     /// α_0 … α_M, at least two
     #[param(dim = Dim::ANGLE)]
     coefficients: Vec<f64>,
+    /// a constant added to q_des (the same as adding it to every α_k: the Bernstein basis sums
+    /// to one); `rabbit_vc`'s `lean` shifts both hips' constraints by it
+    #[param(dim = Dim::ANGLE, default = 0.0)]
+    offset: f64,
     /// M·(α_{k+1} − α_k)
     d1: Vec<f64>,
     /// M(M−1)·(α_{k+2} − 2α_{k+1} + α_k)
@@ -65,7 +69,7 @@ impl Module for Bezier {
     }
     fn output(&mut self, s: &mut Signals) {
         let x = s.get(self.s);
-        s.set(self.y, bernstein_sum(&self.coefficients, x));
+        s.set(self.y, bernstein_sum(&self.coefficients, x) + self.offset);
         s.set(self.dy_ds, bernstein_sum(&self.d1, x));
         s.set(self.d2y_ds2, bernstein_sum(&self.d2, x));
     }
@@ -75,7 +79,7 @@ impl Module for Bezier {
 mod tests {
     use super::*;
     use spinet_engine::harness::Harness;
-    use spinet_engine::kind::ParamValue::List;
+    use spinet_engine::kind::ParamValue::{List, Number};
 
     fn near(a: f64, b: f64) {
         assert!((a - b).abs() < 1e-12, "{a} vs {b}");
@@ -117,5 +121,24 @@ mod tests {
         assert!(
             Harness::new(&Bezier::decl(), &[("coefficients", List(vec![1.0]))], 0.001).is_err()
         );
+    }
+
+    #[test]
+    fn an_offset_is_every_coefficient_shifted() {
+        let run = |coefficients: Vec<f64>, offset: f64| {
+            let params = [
+                ("coefficients", List(coefficients)),
+                ("offset", Number(offset)),
+            ];
+            let mut h = Harness::new(&Bezier::decl(), &params, 0.001).unwrap();
+            h.set("s", 0.3);
+            h.tick();
+            [h.get("y"), h.get("dy_ds"), h.get("d2y_ds2")]
+        };
+        let shifted = run(vec![0.25, 1.25, 3.25, 2.25], 0.0);
+        let offset = run(vec![0.0, 1.0, 3.0, 2.0], 0.25);
+        for (a, b) in shifted.iter().zip(offset) {
+            near(*a, b);
+        }
     }
 }

@@ -1,4 +1,4 @@
-use super::model::{friction, solve, Point, RabbitParams};
+use super::model::{friction, solve, Point, PointKin, RabbitParams};
 use spinet_engine::kind::{Build, BuildError};
 use spinet_engine::prelude::*;
 
@@ -16,7 +16,8 @@ const PER_ANGLE: Dim = Dim([0, 0, 0, 0, -1]);
 /// The joint friction F_fr = F_v·q̇ + F_s·sgn(q̇) (the seed's F_v, F_s) is compensated when
 /// `compensate_friction` is set. The torques are clamped to ±`max_torque` (150 N·m, the seed's
 /// limit). F_ext acts `force_height` h_F above the hip on the torso's axis (the head by
-/// default, J = J_head; the hip for the decomposed quadruped's waist rod). ṡ = ∂s/∂q·q̇ (the phase is linear in q). Stateless: a pure function of this tick's
+/// default, J = J_head; the hip for the decomposed quadruped's waist rod); a second, known force
+/// F_push (the quadruped's push) acts `push_height` above the hip and enters the same way. ṡ = ∂s/∂q·q̇ (the phase is linear in q). Stateless: a pure function of this tick's
 /// state and references.
 #[derive(Kind)]
 #[kind(name = "hzd_feedback", family = "hzd")]
@@ -43,6 +44,12 @@ pub struct HzdFeedback {
     /// as J_headᵀ·F_ext (the seed's eq. for a biped with F_ext "on the highest robot point")
     #[input(dim = Dim::FORCE, default = 0.0, names = ["f_ext_x", "f_ext_y"])]
     f_ext: [Slot; 2],
+    /// a second, known external force, `{}` component, acting `push_height` above the hip
+    /// (the scenarios' push on the quadruped; the seed's F_ext "includes the external force and
+    /// torque applied on the highest robot point", l. 170, so its controller knows the push):
+    /// enters as J_pᵀ·F_push beside J_Fᵀ·F_ext
+    #[input(dim = Dim::FORCE, default = 0.0, names = ["f_push_x", "f_push_y"])]
+    f_push: [Slot; 2],
     /// generalized force `{}` on q₁ … q₄ (stance hip, swing hip, stance knee, swing knee)
     #[output(dim = Dim::TORQUE, names = ["u1", "u2", "u3", "u4"])]
     u: [Slot; 4],
@@ -110,35 +117,44 @@ pub struct HzdFeedback {
     /// the seed's "highest robot point"; 0: the hip)
     #[param(dim = Dim::LENGTH, default = 0.63, ge = 0.0)]
     force_height: f64,
+    /// where F_push acts: h_P above the hip on the torso's axis (default l_T, the head)
+    #[param(dim = Dim::LENGTH, default = 0.63, ge = 0.0)]
+    push_height: f64,
     model: RabbitParams,
     fv: [f64; 5],
     fs: [f64; 5],
 }
 
 impl HzdFeedback {
+    /// The kinematics of the point `height` above the hip on the torso's axis: the hip's and
+    /// the head's interpolated (both are linear in the lever along e(ψ_T)).
+    fn torso_point(&self, height: f64, q: &[f64; 5], dq: &[f64; 5]) -> PointKin {
+        let head = self.model.point(Point::Head, q, dq);
+        if height == self.model.l_torso {
+            return head;
+        }
+        let hip = self.model.point(Point::Hip, q, dq);
+        let r = height / self.model.l_torso;
+        let mix = |a: f64, b: f64| a + r * (b - a);
+        let mut k = head;
+        for c in 0..2 {
+            k.p[c] = mix(hip.p[c], head.p[c]);
+            k.jdot_qdot[c] = mix(hip.jdot_qdot[c], head.jdot_qdot[c]);
+            for i in 0..5 {
+                k.j[c][i] = mix(hip.j[c][i], head.j[c][i]);
+            }
+        }
+        k
+    }
+
     /// The torques for the given state and references (before the clamp), and y.
     pub fn law(&self, x: &Inputs) -> ([f64; 4], [f64; 4]) {
         let (q, dq, g) = (&x.q, &x.dq, &x.ds_dq);
         let dynm = self.model.dynamics(q, dq);
-        // The point F_ext acts on, h_F above the hip on the torso's axis: the hip's and the
-        // head's kinematics interpolated (both are linear in the lever along e(ψ_T)).
-        let head = self.model.point(Point::Head, q, dq);
-        let point = if self.force_height == self.model.l_torso {
-            head
-        } else {
-            let hip = self.model.point(Point::Hip, q, dq);
-            let r = self.force_height / self.model.l_torso;
-            let mix = |a: f64, b: f64| a + r * (b - a);
-            let mut k = head;
-            for c in 0..2 {
-                k.p[c] = mix(hip.p[c], head.p[c]);
-                k.jdot_qdot[c] = mix(hip.jdot_qdot[c], head.jdot_qdot[c]);
-                for i in 0..5 {
-                    k.j[c][i] = mix(hip.j[c][i], head.j[c][i]);
-                }
-            }
-            k
-        };
+        let (at_f, at_p) = (
+            self.torso_point(self.force_height, q, dq),
+            self.torso_point(self.push_height, q, dq),
+        );
         let fr = if self.compensate_friction {
             friction(&self.fv, &self.fs, dq)
         } else {
@@ -146,7 +162,10 @@ impl HzdFeedback {
         };
         let mut nl = [0.0; 5];
         for i in 0..5 {
-            let ext = point.j[0][i] * x.f_ext[0] + point.j[1][i] * x.f_ext[1];
+            let ext = at_f.j[0][i] * x.f_ext[0]
+                + at_f.j[1][i] * x.f_ext[1]
+                + at_p.j[0][i] * x.f_push[0]
+                + at_p.j[1][i] * x.f_push[1];
             nl[i] = -dynm.h[i] - dynm.g[i] - fr[i] + ext;
         }
         let w = solve(dynm.d, nl).unwrap_or([f64::NAN; 5]);
@@ -193,6 +212,7 @@ pub struct Inputs {
     pub hd_s: [f64; 4],
     pub hd_ss: [f64; 4],
     pub f_ext: [f64; 2],
+    pub f_push: [f64; 2],
 }
 
 impl Module for HzdFeedback {
@@ -234,6 +254,7 @@ impl Module for HzdFeedback {
             hd_s: self.hd_s.map(|k| s.get(k)),
             hd_ss: self.hd_ss.map(|k| s.get(k)),
             f_ext: self.f_ext.map(|k| s.get(k)),
+            f_push: self.f_push.map(|k| s.get(k)),
         };
         let (u, y) = self.law(&x);
         for r in 0..4 {

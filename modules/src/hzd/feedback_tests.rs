@@ -211,3 +211,44 @@ fn a_force_at_the_hip_enters_through_the_hips_jacobian() {
         "u₁ is affine in h_F: {mid}"
     );
 }
+
+#[test]
+fn a_known_push_enters_like_f_ext_at_its_own_height() {
+    // The quadruped: the rod's estimate at the hip (f_ext, force_height 0) and the scenario's
+    // push at the head (f_push, push_height l_T). Each alone acts like f_ext at its height,
+    // and together they superpose (u is affine in the generalized external force).
+    let (rod, push) = ((12.0, -98.1), (-30.0, 0.0));
+    let u = |f_ext: (f64, f64), f_push: (f64, f64), force_height: f64| -> [f64; 4] {
+        let params = [
+            ("compensate_friction", Bool(false)),
+            ("force_height", Number(force_height)),
+            ("push_height", Number(0.63)),
+        ];
+        let mut h = Harness::new(&HzdFeedback::decl(), &params, 0.001).unwrap();
+        h.set("f_ext_x", f_ext.0);
+        h.set("f_ext_y", f_ext.1);
+        h.set("f_push_x", f_push.0);
+        h.set("f_push_y", f_push.1);
+        drive(&mut h, &Q, &DQ);
+        std::array::from_fn(|r| h.get(&format!("u{}", r + 1)))
+    };
+    let none = u((0.0, 0.0), (0.0, 0.0), 0.0);
+    let push_alone = u((0.0, 0.0), push, 0.0);
+    assert_eq!(push_alone, u(push, (0.0, 0.0), 0.63));
+    let rod_alone = u(rod, (0.0, 0.0), 0.0);
+    let both = u(rod, push, 0.0);
+    for r in 0..4 {
+        let sum = rod_alone[r] + push_alone[r] - none[r];
+        assert!(
+            (both[r] - sum).abs() < 1e-9,
+            "u{}: {} vs {sum}",
+            r + 1,
+            both[r]
+        );
+    }
+    // 15 N on the head is felt most at the stance hip, which holds the torso.
+    assert!(
+        (push_alone[0] - none[0]).abs() > 1.0,
+        "{push_alone:?} vs {none:?}"
+    );
+}
