@@ -789,6 +789,50 @@ fn a_fall_of_either_quadruped_body_fails_the_rollout() {
 }
 
 #[test]
+fn the_gait_learned_for_minus_60_n_walks_where_the_flat_gait_falls() {
+    // docs/rabbit/push-60_theta.yaml: PI²-WG's θ for the seed's −60 N scenario (flat, μ 0.75,
+    // the model error E1), learned with a 0.8 rad lean (scripts/quadruped_pi2.sh, docs/rabbit.md
+    // "A lean and a told push"). Measured over 80 s: 177 steps, 0.503 m/s, no fall; the flat
+    // gait with the same lean falls at 1.8 s.
+    let run = |theta: bool| {
+        let mut a = vec![
+            "run",
+            "networks/quadruped.yaml",
+            "--set",
+            "push=-60 N",
+            "--set",
+            "lean=0.8 rad",
+            "--set-file",
+            "scripts/quadruped_pi2/E1.yaml",
+            "--duration",
+            "12s",
+            "--no-plot",
+        ];
+        if theta {
+            a.extend(["--set-file", "docs/rabbit/push-60_theta.yaml"]);
+        }
+        let o = spinet(&a);
+        assert!(o.status.success(), "{}", text(&o));
+        let out = text(&o);
+        let figure = |name: &str| -> f64 {
+            let line = format!("robot: {name} = ");
+            out.lines()
+                .find_map(|l| l.strip_prefix(&line))
+                .unwrap_or_else(|| panic!("no {name} in {out}"))
+                .trim()
+                .parse()
+                .unwrap()
+        };
+        (figure("falls"), figure("b1_steps"), out.clone())
+    };
+    let (falls, steps, out) = run(true);
+    assert_eq!(falls, 0.0, "{out}");
+    assert!(steps >= 20.0, "{out}"); // measured: 24 in 12 s
+    let (falls, _, out) = run(false);
+    assert_eq!(falls, 1.0, "{out}");
+}
+
+#[test]
 fn a_weighted_objective_and_a_constraint_move_the_optimum() {
     let dir = scratch("opt-terms");
     let run = |out: &str, extra: &[&str]| {
