@@ -15,8 +15,10 @@
 # NO_BUILD (use the release binary as it is, e.g. while a test run holds cargo's lock),
 # RETRY (how often a stage whose θ fell is approached again through the halfway value, 2),
 # LEAN (the controllers' torso lean, `lean` of quadruped.yaml, e.g. `0.8 rad`; 0), FIRST (the
-# first stage's force in N or slope in deg; 10 or 1.5), PUSH_KNOWN (1: the controllers' model
-# includes the push, the seed's reading; 0: as the table before Dec 2026 was measured).
+# first stage's force in N or slope in deg; 10 or 1.5), STEP (between stages; 5 or 1.5), START
+# (a θ set-file the first stage learns from instead of the flat gait), PUSH_KNOWN (1: the
+# controllers' model includes the push, the seed's reading; 0: as the table before Dec 2026 was
+# measured).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 UPDATES=${UPDATES:-30}
@@ -45,10 +47,10 @@ done
 # small (20 N steps lost the gait: the next stage's θ fell and PI² settled on standing still).
 stages() {
   case $1 in
-    push-60) seq -f "push=-%gN" "${FIRST:-10}" 5 60 ;;
-    push+80) seq -f "push=%gN" "${FIRST:-10}" 5 80 ;;
-    slope-15) seq -f "slope=-%gdeg" "${FIRST:-1.5}" 1.5 15 ;;
-    slope+15) seq -f "slope=%gdeg" "${FIRST:-1.5}" 1.5 15 ;;
+    push-60) seq -f "push=-%gN" "${FIRST:-10}" "${STEP:-5}" 60 ;;
+    push+80) seq -f "push=%gN" "${FIRST:-10}" "${STEP:-5}" 80 ;;
+    slope-15) seq -f "slope=-%gdeg" "${FIRST:-1.5}" "${STEP:-1.5}" 15 ;;
+    slope+15) seq -f "slope=%gdeg" "${FIRST:-1.5}" "${STEP:-1.5}" 15 ;;
     *) echo "unknown scenario $1 (push-60, push+80, slope-15, slope+15, curves)" >&2; exit 2 ;;
   esac
 }
@@ -87,6 +89,7 @@ halfway() {
 
 scenario() {
   local name=$1 err dir prev=() k=0 reached="" retries=${RETRY:-2}
+  [ -z "${START:-}" ] || prev=(--set-file "$START")
   err=scripts/quadruped_pi2/$(errors "$name").yaml
   dir=$OUT/$name
   mkdir -p "$dir"

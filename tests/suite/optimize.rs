@@ -788,48 +788,59 @@ fn a_fall_of_either_quadruped_body_fails_the_rollout() {
     assert!(log.contains(",failed: fell at "), "{log}");
 }
 
-#[test]
-fn the_gait_learned_for_minus_60_n_walks_where_the_flat_gait_falls() {
-    // docs/rabbit/push-60_theta.yaml: PI²-WG's θ for the seed's −60 N scenario (flat, μ 0.75,
-    // the model error E1), learned with a 0.8 rad lean (scripts/quadruped_pi2.sh, docs/rabbit.md
-    // "A lean and a told push"). Measured over 80 s: 177 steps, 0.503 m/s, no fall; the flat
-    // gait with the same lean falls at 1.8 s.
-    let run = |theta: bool| {
-        let mut a = vec![
-            "run",
-            "networks/quadruped.yaml",
-            "--set",
-            "push=-60 N",
-            "--set",
-            "lean=0.8 rad",
-            "--set-file",
-            "scripts/quadruped_pi2/E1.yaml",
-            "--duration",
-            "12s",
-            "--no-plot",
-        ];
-        if theta {
-            a.extend(["--set-file", "docs/rabbit/push-60_theta.yaml"]);
-        }
-        let o = spinet(&a);
-        assert!(o.status.success(), "{}", text(&o));
-        let out = text(&o);
-        let figure = |name: &str| -> f64 {
-            let line = format!("robot: {name} = ");
-            out.lines()
-                .find_map(|l| l.strip_prefix(&line))
-                .unwrap_or_else(|| panic!("no {name} in {out}"))
-                .trim()
-                .parse()
-                .unwrap()
-        };
-        (figure("falls"), figure("b1_steps"), out.clone())
+/// `spinet run networks/quadruped.yaml ARGS --duration 12s`: (falls, b1_steps, printout).
+fn quadruped_run(args: &[&str]) -> (f64, f64, String) {
+    let mut a = vec![
+        "run",
+        "networks/quadruped.yaml",
+        "--duration",
+        "12s",
+        "--no-plot",
+    ];
+    a.extend_from_slice(args);
+    let o = spinet(&a);
+    let out = text(&o);
+    assert!(o.status.success(), "{out}");
+    let figure = |name: &str| -> f64 {
+        let line = format!("robot: {name} = ");
+        out.lines()
+            .find_map(|l| l.strip_prefix(&line))
+            .unwrap_or_else(|| panic!("no {name} in {out}"))
+            .trim()
+            .parse()
+            .unwrap()
     };
-    let (falls, steps, out) = run(true);
-    assert_eq!(falls, 0.0, "{out}");
-    assert!(steps >= 20.0, "{out}"); // measured: 24 in 12 s
-    let (falls, _, out) = run(false);
-    assert_eq!(falls, 1.0, "{out}");
+    (figure("falls"), figure("b1_steps"), out.clone())
+}
+
+#[test]
+fn the_gaits_learned_for_the_seeds_pushes_walk_where_the_flat_gait_falls() {
+    // docs/rabbit/push±…_theta.yaml: PI²-WG's θ for the seed's −60 N (E1) and +80 N (E2)
+    // scenarios on flat ground, μ 0.75, with a torso lean (docs/rabbit.md "A lean and a told
+    // push"; scripts/quadruped_pi2.sh). Measured over 80 s: −60 N 177 steps, 0.503 m/s; +80 N
+    // 185 steps, 0.857 m/s; no fall. The flat gait with the same lean falls within 2 s.
+    for (push, lean, error, theta) in [
+        (
+            "push=-60 N",
+            "lean=0.8 rad",
+            "E1",
+            "docs/rabbit/push-60_theta.yaml",
+        ),
+        (
+            "push=80 N",
+            "lean=-0.8 rad",
+            "E2",
+            "docs/rabbit/push+80_theta.yaml",
+        ),
+    ] {
+        let error = format!("scripts/quadruped_pi2/{error}.yaml");
+        let flat = ["--set", push, "--set", lean, "--set-file", &error];
+        let (falls, steps, out) = quadruped_run(&[&flat[..], &["--set-file", theta]].concat());
+        assert_eq!(falls, 0.0, "{out}");
+        assert!(steps >= 20.0, "{out}"); // measured: 24 (−60 N), 27 (+80 N) in 12 s
+        let (falls, _, out) = quadruped_run(&flat);
+        assert_eq!(falls, 1.0, "{out}");
+    }
 }
 
 #[test]
