@@ -3,8 +3,8 @@
 #   LEAN="-0.4 rad" FIRST=20 bash scripts/quadruped_pi2.sh push+80
 # (stages of 5 N from +20 N, each 30 updates of 8 s rollouts; this is stage 8's θ, at +60 N,
 # the last whose θ walked; +61.25 … +65 N fell), then leaned back 0.8 rad instead of 0.4 (a
-# one-parameter sweep; PI² at +80 N from there fell at 65 s in 80 s): docs/rabbit.md "A lean and
-# a told push". Use:
+# one-parameter sweep; the θ PI² then learned at +80 N fell at 64.7 s of 80): docs/rabbit.md
+# "A lean and a told push: −60 N and +80 N reached". Use:
 #   spinet run networks/quadruped.yaml --set "push=80 N" --set "lean=-0.8 rad" \
 #     --set-file scripts/quadruped_pi2/E2.yaml --set-file docs/rabbit/push+80_theta.yaml --duration 80s
 vc1.b1.coefficients[0]: 3.543814107839501 rad

@@ -1,7 +1,8 @@
 # The quadruped's gait learned for seed 001's −60 N scenario (Table 4: flat, μ 0.75, E1), by
 #   LEAN="0.8 rad" FIRST=30 bash scripts/quadruped_pi2.sh push-60
 # (PI²-WG in stages of 5 N from −30 N, each 30 updates of 8 s rollouts; this is stage 6's θ,
-# at −60 N; docs/rabbit.md "A lean and a told push"). Use with its lean and model error:
+# at −60 N; docs/rabbit.md "A lean and a told push: −60 N and +80 N reached"; add
+# OUT=out/quadruped_pi2_lean0.8 to keep it apart). Use with its lean and model error:
 #   spinet run networks/quadruped.yaml --set "push=-60 N" --set "lean=0.8 rad" \
 #     --set-file scripts/quadruped_pi2/E1.yaml --set-file docs/rabbit/push-60_theta.yaml --duration 80s
 vc1.b1.coefficients[0]: 3.414864042703908 rad

@@ -2,7 +2,8 @@
 # PI²-WG's θ at −12°, learned by
 #   LEAN="-0.2 rad" FIRST=6 bash scripts/quadruped_pi2.sh slope-15
 # (stages of 1.5° from −6°, each 30 updates of 8 s rollouts; this is stage 4's θ; −13.5° and
-# −12.75° fell): docs/rabbit.md "A lean and a told push". Use:
+# −12.75° fell within 8 s, −12.375° at 10.9 s of 80): docs/rabbit.md "A lean and a told push:
+# −60 N and +80 N reached". Use:
 #   spinet run networks/quadruped.yaml --set "slope=-12 deg" --set friction=0.6 --set "lean=-0.2 rad" \
 #     --set-file scripts/quadruped_pi2/E3.yaml --set-file docs/rabbit/slope-12_theta.yaml --duration 80s
 vc1.b1.coefficients[0]: 3.593523911589263 rad

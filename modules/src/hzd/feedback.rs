@@ -17,8 +17,9 @@ const PER_ANGLE: Dim = Dim([0, 0, 0, 0, -1]);
 /// `compensate_friction` is set. The torques are clamped to ±`max_torque` (150 N·m, the seed's
 /// limit). F_ext acts `force_height` h_F above the hip on the torso's axis (the head by
 /// default, J = J_head; the hip for the decomposed quadruped's waist rod); a second, known force
-/// F_push (the quadruped's push) acts `push_height` above the hip and enters the same way. ṡ = ∂s/∂q·q̇ (the phase is linear in q). Stateless: a pure function of this tick's
-/// state and references.
+/// F_push (the quadruped's push) acts `push_height` above the hip and enters the same way.
+/// ṡ = ∂s/∂q·q̇ (the phase is linear in q). Stateless: a pure function of this tick's state and
+/// references.
 #[derive(Kind)]
 #[kind(name = "hzd_feedback", family = "hzd")]
 pub struct HzdFeedback {
