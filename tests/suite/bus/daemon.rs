@@ -236,8 +236,9 @@ fn the_daemon_logs_what_happens() {
     ] {
         assert!(log.contains(want), "no `{want}` in the log:\n{log}");
     }
-    // Every line has a timestamp and a level.
-    let line = log.lines().find(|l| l.contains("loaded")).unwrap();
+    // Every line of the daemon's has a timestamp and a level (iceoryx2's own warnings, e.g.
+    // "No config file was loaded", share the file and have neither).
+    let line = log.lines().find(|l| l.contains("net_log: loaded")).unwrap();
     assert!(line.starts_with("[20") && line.contains("Z INFO"), "{line}");
 }
 

@@ -153,7 +153,8 @@ fn a_reload_swaps_a_walking_runbot_at_a_tick_boundary() {
     let mut lines = text.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |n: &str| head.iter().position(|h| *h == n).unwrap();
-    let (g, x, falls, steps) = (
+    let (tick, g, x, falls, steps) = (
+        col("tick"),
         col("params.G_M_h.value"),
         col("robot.x"),
         col("robot.fallen"),
@@ -166,10 +167,13 @@ fn a_reload_swaps_a_walking_runbot_at_a_tick_boundary() {
     assert!(swap > 0, "the recording starts before the reload");
     assert_eq!(rows[swap - 1][g], 2.5);
     assert!(rows[swap..].iter().all(|r| r[g] == 3.0));
+    // A recorder that falls behind on a loaded machine loses frames (docs/tools.md, `gap`), so
+    // the bound grows with the ticks between two rows: 5 mm, and 2 mm (2 m/s) per tick lost.
     for w in rows.windows(2) {
+        let lost = w[1][tick] - w[0][tick] - 1.0;
         assert!(
-            (w[1][x] - w[0][x]).abs() < 0.005,
-            "the robot jumped: {:?}",
+            (w[1][x] - w[0][x]).abs() < 0.005 + 0.002 * lost,
+            "the robot jumped: {:?} over {lost} lost ticks",
             (w[0][x], w[1][x])
         );
     }
