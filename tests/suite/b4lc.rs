@@ -388,12 +388,7 @@ fn run_cli(args: &[&str]) -> (String, Vec<(String, f64)>) {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(o.status.success(), "{out}");
-    let report = out
-        .lines()
-        .filter_map(|l| l.strip_prefix("robot: "))
-        .filter_map(|l| l.split_once(" = "))
-        .filter_map(|(n, v)| Some((n.to_string(), v.trim().parse().ok()?)))
-        .collect();
+    let report = super::plant_report(&out);
     (out, report)
 }
 

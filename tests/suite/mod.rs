@@ -37,6 +37,15 @@ pub fn spinet(args: &[&str]) -> Output {
         .expect("spinet runs")
 }
 
+/// The plant's report in a `spinet run` printout: its `robot: NAME = VALUE` lines.
+pub fn plant_report(out: &str) -> Vec<(String, f64)> {
+    out.lines()
+        .filter_map(|l| l.strip_prefix("robot: "))
+        .filter_map(|l| l.split_once(" = "))
+        .filter_map(|(n, v)| Some((n.to_string(), v.trim().parse().ok()?)))
+        .collect()
+}
+
 /// Compile YAML text, panicking with the rendered diagnostics if it fails.
 pub fn compile(text: &str) -> Program {
     compile_with(text, &[])

@@ -801,14 +801,10 @@ fn quadruped_run(args: &[&str]) -> (f64, f64, String) {
     let o = spinet(&a);
     let out = text(&o);
     assert!(o.status.success(), "{out}");
+    let report = super::plant_report(&out);
     let figure = |name: &str| -> f64 {
-        let line = format!("robot: {name} = ");
-        out.lines()
-            .find_map(|l| l.strip_prefix(&line))
-            .unwrap_or_else(|| panic!("no {name} in {out}"))
-            .trim()
-            .parse()
-            .unwrap()
+        let found = report.iter().find(|(n, _)| n == name);
+        found.unwrap_or_else(|| panic!("no {name} in {out}")).1
     };
     (figure("falls"), figure("b1_steps"), out.clone())
 }
