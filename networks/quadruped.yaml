@@ -13,7 +13,7 @@ doc: >
   F_ext at the hip (force_height 0), estimated from the rod ends' positions and velocities by
   `waist` (rod_force, the seed's eq. 3, starting from F_ext = (0, −M·g/2)). Both bipeds start at the gait's fixed point
   (in phase, as the seed starts both at x₀). docs/rabbit.md, "The decomposed quadruped".
-include: [lib/rabbit_vc.yaml]
+include: [lib/rabbit_vc.yaml, lib/gait_cost.yaml]
 params:
   # The seed's scenarios (Table 4, docs/rabbit.md "PI²-WG"): a horizontal force on the
   # quadruped (−60 N or 80 N), half of it on each biped at `push_height` above its hip (the
@@ -30,21 +30,27 @@ params:
   lean: 0 rad
   slope: 0 deg
   friction: 0.75
-  # The speed PI²'s cost `cost.y` tracks (docs/optimize.md "PI²-WG").
+  # true: the rod (plant and estimate) gets the seed's extra M/24 rotation term of eq. 2 as
+  # printed, a second M·len²/12 about its centre (docs/rabbit.md "The decomposed quadruped").
+  seed_rotation: false
+  # PI²'s cost `cost.y` (docs/rabbit.md "PI²-WG"): the speed it tracks, and the seed's two
+  # other gait features, a stance foot's friction ratio above mu_des and a torque demand above
+  # tau_des, each with its weight (0: the speed alone, as every gait before Dec 17 2026 was learned).
   v_des: 0.6 m/s
+  mu_des: 0.5
+  w_mu: 0
+  tau_des: 150 N*m
+  w_tau: 0
 modules:
-  robot: { kind: rabbit_quad, params: { friction: $friction, slope: $slope, rod_mass: 20 kg, rod_length: 1 m, rod_height: 0 m, f_ext_height: $push_height, b1_initial_q: [3.5227153072 rad + $lean, 3.1460353072 rad + $lean, 0.32509 rad, 0.30092 rad, -0.04145 rad - $lean], b2_initial_q: [3.5227153072 rad + $lean, 3.1460353072 rad + $lean, 0.32509 rad, 0.30092 rad, -0.04145 rad - $lean] } }
+  robot: { kind: rabbit_quad, params: { friction: $friction, slope: $slope, rod_mass: 20 kg, rod_length: 1 m, rod_height: 0 m, rod_seed_rotation: $seed_rotation, f_ext_height: $push_height, b1_initial_q: [3.5227153072 rad + $lean, 3.1460353072 rad + $lean, 0.32509 rad, 0.30092 rad, -0.04145 rad - $lean], b2_initial_q: [3.5227153072 rad + $lean, 3.1460353072 rad + $lean, 0.32509 rad, 0.30092 rad, -0.04145 rad - $lean] } }
   push: { kind: constant, params: { value: $push / 2 N } }
   told: { kind: constant, params: { value: $push * $push_known / 2 N } }
-  # PI²'s cost rate q = (v₁ − v_des)² + (v₂ − v_des)² (the seed's speed feature, both bipeds
-  # summed as the seed sums their costs), in (m/s)².
-  v_des: { kind: constant, params: { value: -$v_des / 1 m/s } }
-  e1: { kind: sum }
-  e2: { kind: sum }
-  e1_sq: { kind: product }
-  e2_sq: { kind: product }
+  # PI²'s cost rate q = q₁ + q₂, each biped's gait features (lib/gait_cost.yaml) summed as
+  # the seed sums the bipeds' costs.
+  c1: { template: gait_cost, params: { v_des: $v_des, mu_des: $mu_des, w_mu: $w_mu, tau_des: $tau_des, w_tau: $w_tau } }
+  c2: { template: gait_cost, params: { v_des: $v_des, mu_des: $mu_des, w_mu: $w_mu, tau_des: $tau_des, w_tau: $w_tau } }
   cost: { kind: sum }
-  waist: { kind: rod_force, params: { mass: 20 kg, length: 1 m } }
+  waist: { kind: rod_force, params: { mass: 20 kg, length: 1 m, seed_rotation: $seed_rotation } }
   vc1:
     template: rabbit_vc
     params:
@@ -118,13 +124,11 @@ connections:
   - push.y -> robot.b2_f_ext_x
   - told.y -> vc1.fb.f_push_x
   - told.y -> vc2.fb.f_push_x
-  - robot.b1_vx -> e1.u
-  - v_des.y -> e1.u
-  - robot.b2_vx -> e2.u
-  - v_des.y -> e2.u
-  - e1.y -> e1_sq.u
-  - e1.y -> e1_sq.u
-  - e2.y -> e2_sq.u
-  - e2.y -> e2_sq.u
-  - e1_sq.y -> cost.u
-  - e2_sq.y -> cost.u
+  - robot.b1_vx -> c1.speed.u
+  - robot.b1_mu -> c1.friction.u
+  - robot.b1_torque -> c1.torque.u
+  - robot.b2_vx -> c2.speed.u
+  - robot.b2_mu -> c2.friction.u
+  - robot.b2_torque -> c2.torque.u
+  - c1.q.y -> cost.u
+  - c2.q.y -> cost.u

@@ -18,7 +18,10 @@
 # first stage's force in N or slope in deg; 10 or 1.5), STEP (between stages; 5 or 1.5), START
 # (a θ set-file the first stage learns from instead of the flat gait), PUSH_KNOWN (1: the
 # controllers' model includes the push, the seed's reading; 0: as the table before Dec 2026 was
-# measured).
+# measured), FEATURES (a set-file of the cost's feature weights, e.g.
+# scripts/quadruped_pi2/features.yaml: the seed's required-friction and peak-torque features
+# beside the speed; none: the speed alone), RHO and RHO_END (PI²'s ρ at a stage's start and
+# after two thirds of its updates; 1e-3 and 1e-4).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 UPDATES=${UPDATES:-30}
@@ -30,10 +33,11 @@ OUT=${OUT:-out/quadruped_pi2}
 SPINET=target/release/spinet
 # Every run of a scenario gets these (quadruped.yaml's parameters).
 COMMON=(--set "lean=${LEAN:-0 rad}" --set "push_known=${PUSH_KNOWN:-1}")
+[ -z "${FEATURES:-}" ] || COMMON+=(--set-file "$FEATURES")
 
 # The seed's set-up: every Bezier coefficient of both controllers; Σ_d = (2, 3, 1, 5)·ρ for
 # stance hip, swing hip, stance knee, swing knee; each biped's noise projected on its phase.
-PI2=(--method pi2 --minimize robot.falls --cost-rate cost.y --rho 1e-3
+PI2=(--method pi2 --minimize robot.falls --cost-rate cost.y --rho "${RHO:-1e-3}" --rho-end "${RHO_END:-1e-4}"
      --duration "$DURATION" --iterations "$UPDATES" --jobs "$JOBS")
 for v in vc1 vc2; do
   for b in 1:2 2:3 3:1 4:5; do

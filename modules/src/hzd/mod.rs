@@ -13,7 +13,7 @@ mod stance;
 pub use bezier::{bernstein_sum, Bezier};
 pub use feedback::HzdFeedback;
 pub use phase::HzdPhase;
-pub use rod::RodForce;
+pub use rod::{seed_rotation, RodForce};
 pub use stance::{LegRoute, StanceLeg};
 
 use spinet_engine::kind::{Kind, Registry};

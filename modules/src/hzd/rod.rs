@@ -12,7 +12,8 @@ const GRAVITY: Dim = Dim([1, 0, -2, 0, 0]);
 /// T = M/6·(ȧ₁² + ȧ₁ȧ₂ + ȧ₂² + ḃ₁² + ḃ₁ḃ₂ + ḃ₂²) (the kinetic energy of a uniform rod whose
 /// points interpolate its ends, eq. 1; the seed's extra M/24 rotation term counts the
 /// rotation twice and is left out, docs/rabbit-research.md §1.4) and
-/// U = E·A/(2l)·(len − l)² + M·g/2·(b₁ + b₂). That gives the force each biped exerts on its
+/// U = E·A/(2l)·(len − l)² + M·g/2·(b₁ + b₂); `seed_rotation` adds the seed's term as printed
+/// (see [`seed_rotation`]). That gives the force each biped exerts on its
 /// end, F₁ = M/3·p̈₁ + M/6·p̈₂ + (0, M·g/2) − k·(len − l)·û (û from end 1 to end 2,
 /// k = E·A/l) and F₂ likewise with +k·(len − l)·û, and the rod's force on the bipeds
 /// F_ext,i = −F_i, the external force of each biped's `hzd_feedback`. A damping c·l̇en along
@@ -51,6 +52,10 @@ pub struct RodForce {
     /// time constant of a first-order low-pass on the finite-difference accelerations (0: none)
     #[param(dim = Dim::TIME, default = 0.0, ge = 0.0)]
     accel_filter: f64,
+    /// add the seed's extra rotation term M/24·(Δb·Δȧ − Δa·Δḃ)²/len² to T, as eq. 2 prints
+    /// it (false: the uniform rod's T alone, which already holds its rotation)
+    #[param(default = false)]
+    seed_rotation: bool,
     /// gravitational acceleration g
     #[param(dim = GRAVITY, default = 9.81)]
     gravity: f64,
@@ -90,7 +95,12 @@ impl RodForce {
             m / 6.0 * acc[0] + m / 3.0 * acc[2] + tension * e.0,
             m / 6.0 * acc[1] + m / 3.0 * acc[3] + w + tension * e.1,
         );
-        [-f1.0, -f1.1, -f2.0, -f2.1]
+        let r = if self.seed_rotation {
+            seed_rotation(m, p, v, acc)
+        } else {
+            [0.0; 4]
+        };
+        [-f1.0 - r[0], -f1.1 - r[1], -f2.0 - r[2], -f2.1 - r[3]]
     }
 
     /// This tick's accelerations: the filter state moved towards the finite difference.
@@ -108,6 +118,31 @@ impl RodForce {
             self.acc[i] + a * (raw - self.acc[i])
         })
     }
+}
+
+/// What the seed's extra kinetic-energy term T_r = M/24·(Δb·Δȧ − Δa·Δḃ)²/len² (eq. 2 as
+/// printed: ½·(M·len²/12)·α̇², the rod's rotation a second time, docs/rabbit-research.md §1.4)
+/// adds to the force each biped exerts on its end, by d/dt ∂T_r/∂ṗᵢ − ∂T_r/∂pᵢ:
+/// F₂ʳ = M/12·(P⊥·Δp̈ − û·w²/len) and F₁ʳ = −F₂ʳ, with Δ = end 2 − end 1, û = Δp/len,
+/// P⊥ = I − û·ûᵀ and w = n̂·Δṗ the ends' relative velocity across the rod (w = len·α̇): the
+/// inertia of a second M·len²/12 about the rod's centre and its centripetal pull. For end
+/// positions `p`, velocities `v` and accelerations `acc` (each a₁, b₁, a₂, b₂); returns
+/// (F₁ʳ, F₂ʳ).
+pub fn seed_rotation(m: f64, p: &[f64; 4], v: &[f64; 4], acc: &[f64; 4]) -> [f64; 4] {
+    let d = (p[2] - p[0], p[3] - p[1]);
+    let len = d.0.hypot(d.1);
+    if len <= 0.0 {
+        return [0.0; 4];
+    }
+    let e = (d.0 / len, d.1 / len);
+    let n = (e.1, -e.0);
+    let w = n.0 * (v[2] - v[0]) + n.1 * (v[3] - v[1]);
+    let across = n.0 * (acc[2] - acc[0]) + n.1 * (acc[3] - acc[1]);
+    let f2 = (
+        m / 12.0 * (across * n.0 - e.0 * w * w / len),
+        m / 12.0 * (across * n.1 - e.1 * w * w / len),
+    );
+    [-f2.0, -f2.1, f2.0, f2.1]
 }
 
 impl Module for RodForce {
@@ -136,7 +171,7 @@ impl Module for RodForce {
 mod tests {
     use super::*;
     use spinet_engine::harness::Harness;
-    use spinet_engine::kind::ParamValue::Number;
+    use spinet_engine::kind::ParamValue::{Bool, Number};
 
     fn set(h: &mut Harness, p: [f64; 4], v: [f64; 4]) {
         for (k, n) in ["a1", "b1", "a2", "b2"].iter().enumerate() {
@@ -222,6 +257,73 @@ mod tests {
         }
         let lagged = get(&h)[0];
         assert!(lagged < 0.0 && lagged > 0.5 * want[0], "{lagged}");
+    }
+
+    #[test]
+    fn the_seeds_rotation_term_adds_a_rod_inertia_and_its_centripetal_pull() {
+        // A massless-spring rod of 1.2 m at 30°, spinning about its centre at ω = 2 rad/s and
+        // speeding up at 3 rad/s²; its ends move as the rod's points do. The uniform rod's T
+        // (the mass matrix) already gives each end M/3·p̈ᵢ + M/6·p̈ⱼ; the seed's extra term adds
+        // the force of a second M·len²/12 about the centre: across the rod M/12·len·α̈ at
+        // each end (opposite), along it M/12·len·ω² inwards.
+        let (m, len, om, al) = (12.0, 1.2, 2.0, 3.0);
+        let th = 30f64.to_radians();
+        let (e, n) = ((th.cos(), th.sin()), (th.sin(), -th.cos()));
+        let half = |sg: f64| {
+            // end at centre + sg·len/2·û: velocity sg·len/2·ω·(−n̂)… as p = c + r·(cos, sin).
+            let r = sg * len / 2.0;
+            let p = (r * e.0, 1.0 + r * e.1);
+            let v = (-r * om * e.1, r * om * e.0);
+            let a = (
+                -r * al * e.1 - r * om * om * e.0,
+                r * al * e.0 - r * om * om * e.1,
+            );
+            (p, v, a)
+        };
+        let (p1, v1, a1) = half(-1.0);
+        let (p2, v2, a2) = half(1.0);
+        let (p, v, a) = (
+            [p1.0, p1.1, p2.0, p2.1],
+            [v1.0, v1.1, v2.0, v2.1],
+            [a1.0, a1.1, a2.0, a2.1],
+        );
+        let r = seed_rotation(m, &p, &v, &a);
+        // End 2 must be pushed along +α (−n̂ here) by M/12·(len/2·α̈)·2 … i.e. M/12·len·α̈ and
+        // pulled inwards by M/12·len·ω² (w = len·ω).
+        let want2 = (
+            -m / 12.0 * len * al * n.0 - m / 12.0 * len * om * om * e.0,
+            -m / 12.0 * len * al * n.1 - m / 12.0 * len * om * om * e.1,
+        );
+        let got = [r[2], r[3]];
+        assert!(
+            (got[0] - want2.0).abs() < 1e-9 && (got[1] - want2.1).abs() < 1e-9,
+            "{r:?}"
+        );
+        assert!((r[0] + r[2]).abs() < 1e-12 && (r[1] + r[3]).abs() < 1e-12);
+        // In the kind: off by default; on, the output (F_ext = −F) loses it. Constant
+        // velocities (no acceleration), the ends parting across the rod: only the pull.
+        let out = |on: bool| {
+            let params = [
+                ("mass", Number(m)),
+                ("modulus", Number(0.0)),
+                ("seed_rotation", Bool(on)),
+            ];
+            let mut h = Harness::new(&RodForce::decl(), &params, 0.001).unwrap();
+            for _ in 0..3 {
+                set(&mut h, p, v);
+                h.tick();
+            }
+            get(&h)
+        };
+        let (off, on) = (out(false), out(true));
+        let r = seed_rotation(m, &p, &v, &[0.0; 4]);
+        assert!(r[2] * e.0 + r[3] * e.1 < -1.0, "pulls end 2 inwards: {r:?}");
+        for k in 0..4 {
+            assert!(
+                (on[k] - (off[k] - r[k])).abs() < 1e-9,
+                "{k}: {on:?} {off:?} {r:?}"
+            );
+        }
     }
 
     #[test]

@@ -31,6 +31,14 @@ pub struct Sensed {
     pub vx: f64,
     #[state]
     pub height: f64,
+    /// The stance foot's (the one that struck last) friction ratio |F_t|/F_n over the tick
+    /// while loaded above 50 N, else 0: the friction the gait needs now (PI²'s μ_req feature).
+    #[state]
+    pub mu: f64,
+    /// The largest |τ| the controller asked of the four joints in the tick, before the plant's
+    /// clamp (PI²'s peak-torque feature: it still grows past the limit).
+    #[state]
+    pub torque: f64,
 }
 
 /// Strikes, step timing, the fall, the peak torque.
@@ -129,8 +137,10 @@ impl Tracker {
         }
     }
 
-    /// The torques `u` applied in the tick that starts at `time`: the peaks.
-    pub fn torques(&mut self, u: &[f64; 4], time: f64) {
+    /// The torques `u` applied in the tick that starts at `time` (`demanded`: the largest |τ|
+    /// asked for, before the clamp): the peaks.
+    pub fn torques(&mut self, u: &[f64; 4], demanded: f64, time: f64) {
+        self.s.torque = demanded;
         let peak = u.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         let g = &mut self.gait;
         g.peak = g.peak.max(peak);
@@ -167,6 +177,8 @@ impl Tracker {
         );
         self.s.tangential = impulse.map(|(_, t)| t / dt);
         let g = &mut self.gait;
+        let (n, t) = impulse[g.last_foot];
+        self.s.mu = if n / dt > MU_LOAD { (t / n).abs() } else { 0.0 };
         for ((touch, &now), &was) in g.touch.iter_mut().zip(&self.s.contact).zip(&before) {
             if now && !was {
                 *touch = start;

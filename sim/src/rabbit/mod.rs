@@ -239,16 +239,19 @@ pub(crate) fn five(b: &Build, name: &str, v: &[f64]) -> Result<[f64; 5], BuildEr
         .map_err(|_| b.param_error(name, format!("`{name}` needs five entries")))
 }
 
-/// The torques of the four inputs, clamped to ±`max` (0 if not finite).
-pub(crate) fn torques(s: &Signals, u: &[Slot; 4], max: f64) -> [f64; 4] {
-    u.map(|k| {
+/// The torques of the four inputs, clamped to ±`max` (0 if not finite), and the largest |τ|
+/// asked for before the clamp.
+pub(crate) fn torques(s: &Signals, u: &[Slot; 4], max: f64) -> ([f64; 4], f64) {
+    let asked = u.map(|k| {
         let v = s.get(k);
         if v.is_finite() {
-            v.clamp(-max, max)
+            v
         } else {
             0.0
         }
-    })
+    });
+    let demanded = asked.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    (asked.map(|v| v.clamp(-max, max)), demanded)
 }
 
 impl Module for Rabbit {
@@ -297,8 +300,8 @@ impl Module for Rabbit {
     }
 
     fn update(&mut self, s: &mut Signals) {
-        let u = torques(s, &self.u, self.max_torque);
-        self.track.torques(&u, s.time);
+        let (u, demanded) = torques(s, &self.u, self.max_torque);
+        self.track.torques(&u, demanded, s.time);
         let f = self.f_ext.map(|k| {
             let v = s.get(k);
             if v.is_finite() {

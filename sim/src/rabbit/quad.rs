@@ -27,6 +27,7 @@ use spinet_engine::kind::{Build, BuildError};
 use spinet_engine::prelude::*;
 use spinet_engine::state::{StateField, StateReader, StateWriter};
 use spinet_modules::hzd::model::RabbitParams;
+use spinet_modules::hzd::seed_rotation;
 
 const MODULUS: Dim = Dim([-1, 1, -2, 0, 0]);
 const AREA: Dim = Dim([2, 0, 0, 0, 0]);
@@ -100,6 +101,14 @@ pub struct RabbitQuad {
     /// the rod's length len (distance between its ends)
     #[output(dim = Dim::LENGTH)]
     rod_len: Slot,
+    /// `{}`: the stance foot's friction ratio |F_t|/F_n over the tick while it carries more
+    /// than 50 N, else 0 (the friction the gait needs now)
+    #[output(names = ["b1_mu", "b2_mu"])]
+    mu: [Slot; 2],
+    /// `{}`: the largest |τ| the biped's controller asked for in the previous tick, before the
+    /// clamp at `max_torque`
+    #[output(dim = Dim::TORQUE, names = ["b1_torque", "b2_torque"])]
+    torque: [Slot; 2],
     /// physics steps per tick
     #[param(default = 4, ge = 1.0, le = 1000.0)]
     substeps: usize,
@@ -155,6 +164,11 @@ pub struct RabbitQuad {
     /// damping c along the rod (not in the seed: 0)
     #[param(dim = DAMPING, default = 0.0, ge = 0.0)]
     rod_damping: f64,
+    /// give the rod the seed's extra rotation term M/24·(Δb·Δȧ − Δa·Δḃ)²/len² of eq. 2 as
+    /// printed (a second M·len²/12 about its centre; `rod_force`'s `seed_rotation`); false:
+    /// the uniform rod, whose mass matrix already holds its rotation
+    #[param(default = false)]
+    rod_seed_rotation: bool,
     /// biped 1's q at t = 0 in S, left leg in stance (default: the gait's fixed point)
     #[param(dim = Dim::ANGLE, default = FIXED_POINT[..5].to_vec())]
     b1_initial_q: Vec<f64>,
@@ -221,6 +235,8 @@ struct QuadWorld {
     l: f64,
     c: f64,
     m_end: f64,
+    /// Whether the seed's M/24 rotation term acts (`rod_seed_rotation`).
+    seed_rotation: bool,
     g: f64,
     /// Where the external forces b*_f_ext act, above each hip.
     f_ext_height: f64,
@@ -274,7 +290,23 @@ impl QuadWorld {
             // −M/6·(p̈_other − g⃗) with the other end's acceleration of the last substep.
             let cross = |j: usize| (-0.5 * m * acc[2 * j], -0.5 * m * (acc[2 * j + 1] + g));
             let (c1, c2) = (cross(1), cross(0));
-            let on_end = [(f.0 + c1.0, f.1 + c1.1), (c2.0 - f.0, c2.1 - f.1)];
+            let mut on_end = [(f.0 + c1.0, f.1 + c1.1), (c2.0 - f.0, c2.1 - f.1)];
+            if self.seed_rotation {
+                // What the ends must be pushed with beyond the mass matrix, with the last
+                // substep's accelerations: the rod pulls each end with its opposite.
+                let (p1, v1) = pv(&self.world.bodies[self.ends[0]]);
+                let (p2, v2) = pv(&self.world.bodies[self.ends[1]]);
+                let r = seed_rotation(
+                    3.0 * m,
+                    &[p1.0, p1.1, p2.0, p2.1],
+                    &[v1.0, v1.1, v2.0, v2.1],
+                    acc,
+                );
+                for (i, end) in on_end.iter_mut().enumerate() {
+                    end.0 -= r[2 * i];
+                    end.1 -= r[2 * i + 1];
+                }
+            }
             let mut v0 = [(0.0, 0.0); 2];
             for (i, &h) in self.ends.iter().enumerate() {
                 let b = &mut self.world.bodies[h];
@@ -386,6 +418,7 @@ impl Module for RabbitQuad {
             l: self.rod_length,
             c: self.rod_damping,
             m_end,
+            seed_rotation: self.rod_seed_rotation,
             g: self.gravity,
             f_ext_height: self.f_ext_height,
         };
@@ -425,6 +458,8 @@ impl Module for RabbitQuad {
             s.set(self.vx[i], v.vx);
             s.set(self.height[i], v.height);
             s.set(self.fallen[i], f64::from(u8::from(g.fallen)));
+            s.set(self.mu[i], v.mu);
+            s.set(self.torque[i], v.torque);
             let (p, vel) = self.world.biped[i].torso_point(&self.world.world, self.rod_height);
             s.set(self.end[2 * i], p.0);
             s.set(self.end[2 * i + 1], p.1);
@@ -438,10 +473,9 @@ impl Module for RabbitQuad {
     }
 
     fn update(&mut self, s: &mut Signals) {
-        let u = [
-            torques(s, &self.u1, self.max_torque),
-            torques(s, &self.u2, self.max_torque),
-        ];
+        let (u1, d1) = torques(s, &self.u1, self.max_torque);
+        let (u2, d2) = torques(s, &self.u2, self.max_torque);
+        let u = [u1, u2];
         let f = self.f_ext.map(|k| {
             let v = s.get(k);
             if v.is_finite() {
@@ -450,8 +484,8 @@ impl Module for RabbitQuad {
                 0.0
             }
         });
-        for (t, u) in self.track.iter_mut().zip(&u) {
-            t.torques(u, s.time);
+        for ((t, u), d) in self.track.iter_mut().zip(&u).zip([d1, d2]) {
+            t.torques(u, d, s.time);
         }
         let (impulse, rod) = self
             .world

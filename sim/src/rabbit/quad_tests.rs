@@ -183,10 +183,9 @@ fn two_runs_are_bit_identical() {
     assert!(a.signal("robot.b2_steps") >= 4.0, "the compared runs walk");
 }
 
-#[test]
-fn a_phase_offset_between_the_bipeds_dies_out_through_the_rod() {
-    // Biped 2 starts half a step later: at the state the lone RABBIT (rabbit.yaml) reaches
-    // 0.19 s after the fixed point (s ≈ 0.53). Both walk, and the rod pulls them into step.
+/// The quadruped with biped 2 half a step behind: it starts at the state the lone RABBIT
+/// (rabbit.yaml) reaches 0.19 s after the fixed point (s ≈ 0.53), and `extra` overrides.
+fn half_a_step_apart(extra: &[(&str, &str)]) -> Run {
     let mut r = Registry::new();
     spinet_modules::register(&mut r);
     crate::register(&mut r);
@@ -204,8 +203,48 @@ fn a_phase_offset_between_the_bipeds_dies_out_through_the_rod() {
         set.push((format!("robot.b2_initial_q[{i}]"), format!("{q:?} rad")));
         set.push((format!("robot.b2_initial_dq[{i}]"), format!("{dq:?} rad/s")));
     }
-    let set: Vec<(&str, &str)> = set.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
-    let mut w = Run::new(&dir.join("quadruped.yaml"), &r, &set).unwrap();
+    let mut set: Vec<(&str, &str)> = set.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
+    set.extend_from_slice(extra);
+    Run::new(&dir.join("quadruped.yaml"), &r, &set).unwrap()
+}
+
+#[test]
+fn the_seeds_rotation_term_acts_in_the_rod_and_is_estimated() {
+    // Out of step, the hips rise and fall at different times and the rod tilts to and fro:
+    // there the seed's extra M/24 term (a second M·len²/12 about the rod's centre) matters.
+    let on = [
+        ("robot.rod_seed_rotation", "true"),
+        ("waist.seed_rotation", "true"),
+    ];
+    let mut both = half_a_step_apart(&on);
+    let matched = estimate_errors(&mut both, 1.0, 4.0);
+    assert_eq!(both.report("robot.falls"), 0.0);
+    let mut rod_only = half_a_step_apart(&on[..1]);
+    let unmatched = estimate_errors(&mut rod_only, 1.0, 4.0);
+    assert_eq!(rod_only.report("robot.falls"), 0.0);
+    for k in 0..4 {
+        let ([m, p, x], mm, me) = matched[k];
+        let ([um, up, ux], _, _) = unmatched[k];
+        eprintln!(
+            "component {k}: with the term in both: median {m:.2} N, 90 % {p:.2} N, max {x:.0} N \
+             (means {mm:.2} / {me:.2}); in the rod only: {um:.2}, {up:.2}, {ux:.0} N"
+        );
+        // Measured: with the term in both, median 0.10–0.30 N, 90 % 0.27–0.94 N.
+        assert!(m < 0.6 && p < 2.0, "component {k}");
+        assert!((mm - me).abs() < 0.5, "component {k}");
+    }
+    // The rod lies nearly level, so the term acts across it, vertically: an estimate without
+    // it misses there (measured: median 0.99 N against 0.10 N, 90 % 2.9 N against 0.27 N).
+    for k in [1, 3] {
+        let (m, um) = (matched[k].0[0], unmatched[k].0[0]);
+        assert!(um > 3.0 * m && um > 0.5, "component {k}: {um} vs {m} N");
+    }
+}
+
+#[test]
+fn a_phase_offset_between_the_bipeds_dies_out_through_the_rod() {
+    // Biped 2 starts half a step later; both walk, and the rod pulls them into step.
+    let mut w = half_a_step_apart(&[]);
     // The phase difference s₁ − s₂ (mod 1, folded into [0, ½]), mean over half a second.
     let lag = |w: &mut Run| {
         let mut sum = 0.0;
@@ -235,4 +274,53 @@ fn a_phase_offset_between_the_bipeds_dies_out_through_the_rod() {
         assert!(*median < 2.0 && *p90 < 6.0, "component {k}");
         assert!((measured - estimated).abs() < 0.5, "component {k}");
     }
+}
+
+#[test]
+fn the_cost_rate_holds_the_seeds_three_gait_features() {
+    // quadruped.yaml's `cost.y` (lib/gait_cost.yaml per biped): with the weights at 0 it is
+    // the speed term alone, bit for bit; with weights, each feature is added as documented.
+    let rate = |w: &Run, weights: (f64, f64), mu_des: f64, tau_des: f64| {
+        let mut q = 0.0;
+        for b in ["b1", "b2"] {
+            let e = w.signal(&format!("robot.{b}_vx")) + -0.6;
+            let mu = (w.signal(&format!("robot.{b}_mu")) + -mu_des).clamp(0.0, 1000.0);
+            let tau = (1.0 / tau_des * (w.signal(&format!("robot.{b}_torque")) + -tau_des))
+                .clamp(0.0, 1000.0);
+            q += e * e + weights.0 * (mu * mu) + weights.1 * (tau * tau);
+        }
+        q
+    };
+    let mut plain = quadruped(&[]);
+    let weighted = [
+        ("w_mu", "40"),
+        ("mu_des", "0.05"),
+        ("w_tau", "3"),
+        ("tau_des", "60 N*m"),
+    ];
+    let mut w = quadruped(&weighted);
+    let (mut slipping, mut straining, mut extra) = (0, 0, 0.0);
+    for _ in 0..3000 {
+        plain.exec.tick();
+        w.exec.tick();
+        assert_eq!(plain.signal("cost.y"), rate(&plain, (0.0, 0.0), 0.5, 150.0));
+        let want = rate(&w, (40.0, 3.0), 0.05, 60.0);
+        let got = w.signal("cost.y");
+        assert!(
+            (got - want).abs() < 1e-12 * want.max(1.0),
+            "{got} vs {want}"
+        );
+        extra += got - rate(&w, (0.0, 0.0), 0.05, 60.0);
+        for b in ["b1", "b2"] {
+            let mu = w.signal(&format!("robot.{b}_mu"));
+            let tau = w.signal(&format!("robot.{b}_torque"));
+            assert!((0.0..=0.75 + 1e-6).contains(&mu), "{b}: μ {mu}");
+            assert!((0.0..=150.0).contains(&tau), "{b}: τ {tau}");
+            slipping += usize::from(mu > 0.05);
+            straining += usize::from(tau > 60.0);
+        }
+    }
+    // The features do fire on this gait (μ above 0.05 and τ above 60 N·m in some ticks).
+    eprintln!("μ > 0.05 in {slipping}, τ > 60 N·m in {straining} of 6000 biped ticks; +{extra:.1}");
+    assert!(slipping > 100 && straining > 100 && extra > 0.0);
 }
