@@ -810,32 +810,41 @@ fn quadruped_run(args: &[&str]) -> (f64, f64, String) {
 }
 
 #[test]
-fn the_gaits_learned_for_the_seeds_pushes_walk_where_the_flat_gait_falls() {
-    // docs/rabbit/push±…_theta.yaml: PI²-WG's θ for the seed's −60 N (E1) and +80 N (E2)
-    // scenarios on flat ground, μ 0.75, with a torso lean (docs/rabbit.md "A lean and a told
-    // push"; scripts/quadruped_pi2.sh). Measured over 80 s: −60 N 177 steps, 0.503 m/s; +80 N
-    // 185 steps, 0.857 m/s; no fall. The flat gait with the same lean falls within 2 s.
-    for (push, lean, error, theta) in [
+fn the_gaits_learned_for_the_seeds_scenarios_walk_where_the_flat_gait_falls() {
+    // docs/rabbit/*_theta.yaml: PI²-WG's θ for the seed's −60 N (E1) and +80 N (E2) scenarios
+    // on flat ground, μ 0.75, with a torso lean (docs/rabbit.md "A lean and a told push"), and
+    // for −15°, μ 0.6, E3 (learned with the seed's three gait features, "The seed's gait
+    // features"; scripts/quadruped_pi2.sh). Measured over 80 s: −60 N 177 steps, 0.503 m/s;
+    // +80 N 185 steps, 0.857 m/s; −15° 122 steps, 0.848 m/s; no fall. The flat gait with the
+    // same settings falls within 2 s.
+    for (sets, error, theta, least) in [
         (
-            "push=-60 N",
-            "lean=0.8 rad",
+            &["push=-60 N", "lean=0.8 rad"][..],
             "E1",
             "docs/rabbit/push-60_theta.yaml",
+            20.0, // measured: 24 in 12 s
         ),
         (
-            "push=80 N",
-            "lean=-0.8 rad",
+            &["push=80 N", "lean=-0.8 rad"][..],
             "E2",
             "docs/rabbit/push+80_theta.yaml",
+            20.0, // measured: 27
+        ),
+        (
+            &["slope=-15 deg", "friction=0.6", "lean=-0.2 rad"][..],
+            "E3",
+            "docs/rabbit/slope-15_theta.yaml",
+            15.0, // measured: 18 (the front biped's long, rocking steps; the rear's 31)
         ),
     ] {
         let error = format!("scripts/quadruped_pi2/{error}.yaml");
-        let flat = ["--set", push, "--set", lean, "--set-file", &error];
+        let mut flat: Vec<&str> = sets.iter().flat_map(|s| ["--set", s]).collect();
+        flat.extend(["--set-file", &error]);
         let (falls, steps, out) = quadruped_run(&[&flat[..], &["--set-file", theta]].concat());
-        assert_eq!(falls, 0.0, "{out}");
-        assert!(steps >= 20.0, "{out}"); // measured: 24 (−60 N), 27 (+80 N) in 12 s
+        assert_eq!(falls, 0.0, "{theta}: {out}");
+        assert!(steps >= least, "{theta}: {out}");
         let (falls, _, out) = quadruped_run(&flat);
-        assert_eq!(falls, 1.0, "{out}");
+        assert_eq!(falls, 1.0, "{theta}, the flat gait: {out}");
     }
 }
 
