@@ -297,7 +297,7 @@ impl QuadWorld {
                 let (p1, v1) = pv(&self.world.bodies[self.ends[0]]);
                 let (p2, v2) = pv(&self.world.bodies[self.ends[1]]);
                 let r = seed_rotation(
-                    3.0 * m,
+                    3.0 * m, // the rod's M: each end body is M/3
                     &[p1.0, p1.1, p2.0, p2.1],
                     &[v1.0, v1.1, v2.0, v2.1],
                     acc,
