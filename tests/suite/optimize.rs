@@ -814,9 +814,9 @@ fn the_gaits_learned_for_the_seeds_scenarios_walk_where_the_flat_gait_falls() {
     // docs/rabbit/*_theta.yaml: PI²-WG's θ for the seed's −60 N (E1) and +80 N (E2) scenarios
     // on flat ground, μ 0.75, with a torso lean (docs/rabbit.md "A lean and a told push"), and
     // for −15°, μ 0.6, E3 (learned with the seed's three gait features, "The seed's gait
-    // features"; scripts/quadruped_pi2.sh). Measured over 80 s: −60 N 177 steps, 0.503 m/s;
-    // +80 N 185 steps, 0.857 m/s; −15° 122 steps, 0.848 m/s; no fall. The flat gait with the
-    // same settings falls within 2 s.
+    // features") and +15°, μ 0.75, E3 (scripts/quadruped_pi2.sh). Measured over 80 s: −60 N
+    // 177 steps, 0.503 m/s; +80 N 185 steps, 0.857 m/s; −15° 122 steps, 0.848 m/s; +15° 158
+    // steps, 0.421 m/s; no fall. The flat gait with the same settings falls within 2 s.
     for (sets, error, theta, least) in [
         (
             &["push=-60 N", "lean=0.8 rad"][..],
@@ -835,6 +835,12 @@ fn the_gaits_learned_for_the_seeds_scenarios_walk_where_the_flat_gait_falls() {
             "E3",
             "docs/rabbit/slope-15_theta.yaml",
             15.0, // measured: 18 (the front biped's long, rocking steps; the rear's 31)
+        ),
+        (
+            &["slope=15 deg"][..],
+            "E3",
+            "docs/rabbit/slope+15_theta.yaml",
+            20.0, // measured: 25
         ),
     ] {
         let error = format!("scripts/quadruped_pi2/{error}.yaml");
