@@ -11,7 +11,7 @@ const GRAVITY: Dim = Dim([1, 0, -2, 0, 0]);
 /// (and likewise for b₁, a₂, b₂) with the rod's Lagrangian L = T − U,
 /// T = M/6·(ȧ₁² + ȧ₁ȧ₂ + ȧ₂² + ḃ₁² + ḃ₁ḃ₂ + ḃ₂²) (the kinetic energy of a uniform rod whose
 /// points interpolate its ends, eq. 1; the seed's extra M/24 rotation term counts the
-/// rotation twice and is left out, docs/rabbit-research.md §1.4) and
+/// rotation twice and is left out by default, docs/rabbit-research.md §1.4) and
 /// U = E·A/(2l)·(len − l)² + M·g/2·(b₁ + b₂); `seed_rotation` adds the seed's term as printed
 /// (see [`seed_rotation`]). That gives the force each biped exerts on its
 /// end, F₁ = M/3·p̈₁ + M/6·p̈₂ + (0, M·g/2) − k·(len − l)·û (û from end 1 to end 2,
@@ -269,8 +269,8 @@ mod tests {
         let (m, len, om, al) = (12.0, 1.2, 2.0, 3.0);
         let th = 30f64.to_radians();
         let (e, n) = ((th.cos(), th.sin()), (th.sin(), -th.cos()));
+        // An end at p = c + r·(cos θ, sin θ), r = ±len/2, the centre c = (0, 1) at rest.
         let half = |sg: f64| {
-            // end at centre + sg·len/2·û: velocity sg·len/2·ω·(−n̂)… as p = c + r·(cos, sin).
             let r = sg * len / 2.0;
             let p = (r * e.0, 1.0 + r * e.1);
             let v = (-r * om * e.1, r * om * e.0);
@@ -288,8 +288,8 @@ mod tests {
             [a1.0, a1.1, a2.0, a2.1],
         );
         let r = seed_rotation(m, &p, &v, &a);
-        // End 2 must be pushed along +α (−n̂ here) by M/12·(len/2·α̈)·2 … i.e. M/12·len·α̈ and
-        // pulled inwards by M/12·len·ω² (w = len·ω).
+        // End 2 is pushed forward along the rotation (−n̂ here) by M/12·len·α̈, the torque
+        // (M·len²/12)·α̈ from two end forces on len/2 levers, and pulled inwards by M/12·len·ω².
         let want2 = (
             -m / 12.0 * len * al * n.0 - m / 12.0 * len * om * om * e.0,
             -m / 12.0 * len * al * n.1 - m / 12.0 * len * om * om * e.1,
