@@ -1,8 +1,8 @@
-# The quadruped's gait for seed 001's +15° scenario (μ 0.75, E3; the seed gives no μ for it):
-# PI²-WG's θ at +15°, learned by
+# The quadruped's gait for seed 001's +15° scenario (E3; the seed gives no μ for it):
+# PI²-WG's θ at +15°, learned by (μ 0.75 is our choice, quadruped.yaml's default)
 #   bash scripts/quadruped_pi2.sh slope+15
 # (the script's defaults: stages of 1.5° from +1.5° up to +15°, each 30 updates of 8 s rollouts,
-# ρ 1e-3 → 1e-4, the speed-only cost, no lean; 32 min on 2 cores; this is stage 9's θ, learned
+# ρ 1e-3 → 1e-4, the speed-only cost, no lean; 32 min on 2 cores; this is stage 9's θ (stages count from 0), learned
 # again in Dec 2026 and the same run as docs/rabbit.md's PI² table: 158 steps in 80 s,
 # 0.421 m/s). Use:
 #   spinet run networks/quadruped.yaml --set "slope=15 deg" --set-file scripts/quadruped_pi2/E3.yaml \
