@@ -125,10 +125,10 @@ connections:
   - told.y -> vc1.fb.f_push_x
   - told.y -> vc2.fb.f_push_x
   - robot.b1_vx -> c1.speed.u
-  - robot.b1_mu -> c1.friction.u
-  - robot.b1_torque -> c1.torque.u
+  - robot.b1_mu -> c1.friction.x.u
+  - robot.b1_torque -> c1.torque.x.u
   - robot.b2_vx -> c2.speed.u
-  - robot.b2_mu -> c2.friction.u
-  - robot.b2_torque -> c2.torque.u
+  - robot.b2_mu -> c2.friction.x.u
+  - robot.b2_torque -> c2.torque.x.u
   - c1.q.y -> cost.u
   - c2.q.y -> cost.u
