@@ -151,8 +151,21 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
             return USAGE;
         }
     }
+    let from = a.from.unwrap_or(0.0);
+    if let Some((t, _)) = a.at.iter().find(|(t, _)| *t >= from) {
+        eprintln!(
+            "error: --at {} s is not before --from {} s: its changes are the warm-up's",
+            fmt_num(*t),
+            fmt_num(from)
+        );
+        return USAGE;
+    }
+    let changes = match crate::run::resolve_changes(&a.file, reg, &program, &a.compile, &a.at) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
     let start = match a.from {
-        Some(t) => match rollout::warm_up(&program, reg, t) {
+        Some(t) => match rollout::warm_up(&program, reg, t, &changes) {
             Ok(s) => Some(Arc::new(s)),
             Err(m) => {
                 eprintln!("error: {m}");
@@ -161,10 +174,18 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
         },
         None => None,
     };
+    // The rollouts compile with the warm-up's changes in force (in time order, as `--at`
+    // applied them), then their own point's values.
+    let mut compile = a.compile.clone();
+    let mut at = a.at.clone();
+    at.sort_by(|x, y| x.0.total_cmp(&y.0));
+    compile
+        .set
+        .extend(at.into_iter().flat_map(|(_, sets)| sets));
     let job = Job {
         start,
         file: a.file.clone(),
-        compile: a.compile.clone(),
+        compile,
         params: params
             .iter()
             .map(|p| (p.name.clone(), p.unit.clone()))
@@ -331,6 +352,13 @@ fn run(
             .map(|c| format!(" --constraint {c}"))
             .collect::<String>()
             + &a.from.map_or(String::new(), |t| format!(" --from {t} s"))
+            + &a.at
+                .iter()
+                .map(|(t, sets)| {
+                    let sets: Vec<_> = sets.iter().map(|(k, v)| format!("{k}={v}")).collect();
+                    format!(" --at '{t} s:{}'", sets.join(","))
+                })
+                .collect::<String>()
             + if a.score_falls { " --score-falls" } else { "" }
     );
     let scored_file = dir.join("objective.txt");

@@ -9,6 +9,7 @@
 
 use super::objective::Objective;
 use crate::cli::{fall_flags, Compile};
+use crate::run::Change;
 use spinet_engine::kind::Registry;
 use spinet_engine::{compile_file, Executor, Program, Snapshot};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -166,11 +167,24 @@ impl Job {
     }
 }
 
-/// The state at `time` of `program` run from its start: where `--from` rollouts begin.
-pub fn warm_up(program: &Program, reg: &Registry, time: f64) -> Result<Snapshot, String> {
+/// The state at `time` of `program` run from its start, with the `--at` changes made at
+/// their ticks: where `--from` rollouts begin.
+pub fn warm_up(
+    program: &Program,
+    reg: &Registry,
+    time: f64,
+    changes: &[Change],
+) -> Result<Snapshot, String> {
     let mut exec = Executor::new(program, reg)?;
     let fallen = fall_flags(program, reg);
+    let mut next = 0;
     for k in 0..(time / program.dt).round() as u64 {
+        while next < changes.len() && changes[next].tick <= k {
+            for &(s, v) in &changes[next].writes {
+                exec.set(s, v);
+            }
+            next += 1;
+        }
         exec.tick();
         if k % 100 == 99 && fallen.iter().any(|&s| exec.get(s) > 0.5) {
             return Err(format!(

@@ -984,6 +984,50 @@ fn from_starts_every_rollout_in_the_warm_ups_state_with_its_own_parameters() {
 }
 
 #[test]
+fn at_changes_the_warm_up_and_the_rollouts_run_with_the_change_in_force() {
+    // The clock integrates `one`: 1 until 0.25 s, then 3. The warm-up ends at 0.25 + 0.75 =
+    // 1.0, and each 100 ms rollout adds 0.3 (the change stays in force), so the best f is
+    // 1.3 at x = 1.
+    let dir = scratch("opt-at");
+    let o = clock_bowl(
+        &dir,
+        &[
+            "--iterations",
+            "30",
+            "--from",
+            "0.5 s",
+            "--at",
+            "0.25 s:one.value=3",
+        ],
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    let best: f64 = text(&o)
+        .split("min f.y = ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(f64::NAN);
+    assert!((best - 1.3).abs() < 0.01, "{best}");
+    // --resume must continue with the same changes.
+    refused(
+        &clock_bowl(&dir, &["--iterations", "31", "--resume", "--from", "0.5 s"]),
+        "--at '0.25 s:one.value=3'",
+    );
+    // The changes belong to the warm-up: at or after --from, or without it, they are refused.
+    refused(
+        &clock_bowl(
+            &scratch("opt-at-late"),
+            &["--from", "0.5 s", "--at", "0.5 s:one.value=3"],
+        ),
+        "--at 0.5 s is not before --from 0.5 s",
+    );
+    refused(
+        &clock_bowl(&scratch("opt-at-alone"), &["--at", "0.25 s:one.value=3"]),
+        "--from",
+    );
+}
+
+#[test]
 fn em_with_score_falls_scores_a_fall_by_what_it_earned() {
     // Pushed back by 60 N the quadruped's flat gait falls at 1 s. Without --score-falls every
     // rollout fails ("fell at"); with it each ends at the fall and is scored by the objective
