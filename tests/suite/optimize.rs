@@ -922,6 +922,16 @@ fn a_weighted_objective_and_a_constraint_move_the_optimum() {
     }
 }
 
+/// The best objective a clock_bowl run printed (`min f.y = …`), NaN if none.
+fn best_f(o: &std::process::Output) -> f64 {
+    text(o)
+        .split("min f.y = ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(f64::NAN)
+}
+
 /// PSO on clock_bowl.yaml (f = (x − 1)² + simulated time) into `dir`, with `extra` options.
 fn clock_bowl(dir: &std::path::Path, extra: &[&str]) -> std::process::Output {
     let mut a = vec![
@@ -951,12 +961,7 @@ fn from_starts_every_rollout_in_the_warm_ups_state_with_its_own_parameters() {
         a.extend_from_slice(from);
         let o = clock_bowl(dir, &a);
         assert!(o.status.success(), "{}", text(&o));
-        let best: f64 = text(&o)
-            .split("min f.y = ")
-            .nth(1)
-            .and_then(|s| s.split_whitespace().next())
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(f64::NAN);
+        let best = best_f(&o);
         let best_yaml = std::fs::read_to_string(dir.join("best.yaml")).unwrap();
         let x: f64 = best_yaml
             .lines()
@@ -1001,12 +1006,7 @@ fn at_changes_the_warm_up_and_the_rollouts_run_with_the_change_in_force() {
         ],
     );
     assert!(o.status.success(), "{}", text(&o));
-    let best: f64 = text(&o)
-        .split("min f.y = ")
-        .nth(1)
-        .and_then(|s| s.split_whitespace().next())
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(f64::NAN);
+    let best = best_f(&o);
     assert!((best - 1.3).abs() < 0.01, "{best}");
     // --resume must continue with the same changes.
     refused(
