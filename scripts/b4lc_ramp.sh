@@ -7,6 +7,8 @@
 # the motor patterns' T1–T3 take effect at their next trigger), then holds V1. With
 # DOWN=1 it comes back to V0 over the same time after holding V1 for HOLD s (default 10).
 # FIT= (empty) runs the hand-tuned network instead of the fit, for comparison.
+# ABOVE=docs/b4lc/steps/fit.yaml puts that set-file's expressions in force (an `--at` change)
+# from the first step whose command exceeds SWITCH m/s (default 1.25) on the way up.
 # Prints, per 5 s window of the plant's trace, the mean command and the CoM's mean forward
 # speed (robot.com_vx) with the error, then the plant's falls. EXTRA adds options; OUT sets
 # the output folder (default out/b4lc_ramp).
@@ -29,6 +31,14 @@ while read -r at; do ats+=(--at "$at"); done < <(
     for (i = 1; i <= n; i++) printf "%.4f s:v_cmd=%.5f\n", t0 + i * dt, v0 + (v1 - v0) * i / n
     if (d) for (i = 1; i <= n; i++) printf "%.4f s:v_cmd=%.5f\n", t1 + h + i * dt, v1 + (v0 - v1) * i / n
   }')
+if [ -n "${ABOVE:-}" ]; then
+  switch=${SWITCH:-1.25}
+  when=$(awk -v v0="$v0" -v v1="$v1" -v t0="$t0" -v t1="$t1" -v dt="$step" -v s="$switch" 'BEGIN {
+    n = int((t1 - t0) / dt + 0.5)
+    for (i = 1; i <= n; i++) if (v0 + (v1 - v0) * i / n > s) { printf "%.4f", t0 + i * dt; exit } }')
+  [ -n "$when" ] || { echo "ABOVE: the ramp never exceeds $switch m/s" >&2; exit 2; }
+  ats+=(--at "$when s:$(grep -v '^#' "$ABOVE" | sed 's/  *#.*//; s/: "/=/; s/"$//' | paste -sd, -)")
+fi
 mkdir -p "$out"
 # shellcheck disable=SC2086
 "$spinet" run networks/b4lc.yaml ${fit:+--set-file "$fit"} --set "v_cmd=$v0" \

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Issue 16, result 2: a linear least-squares fit of each motor-pattern parameter against the
-commanded speed, over the per-speed PSO set-files (scripts/b4lc_speeds.sh).
+commanded speed, over the per-speed PSO set-files (scripts/b4lc_speeds.sh) or the stages of
+the continuation (scripts/b4lc_speed_steps.sh, docs/b4lc/steps/v<v>.yaml).
 
     python3 scripts/b4lc_speed_fit.py docs/b4lc/speeds_v*.yaml          # the fit table
     python3 scripts/b4lc_speed_fit.py --yaml docs/b4lc/speeds_v*.yaml   # network params, p(v_cmd)
 
-The speed of a file is the v in its name (speeds_v<v>.yaml). For each parameter p:
+The speed of a file is the v in its name (speeds_v<v>.yaml, v<v>.yaml). For each parameter p:
 p(v) = a + b·v minimising Σ(p_i − a − b·v_i)², R² = 1 − SS_res/SS_tot. stdlib only."""
 import re
 import sys
@@ -41,14 +42,16 @@ def main(argv):
     files = [f for f in argv if f != "--yaml"]
     runs = []
     for f in files:
-        m = re.search(r"_v([0-9.]+)\.yaml$", f)
+        m = re.search(r"(?:^|[_/])v([0-9.]+)\.yaml$", f)
         if not m:
-            sys.exit(f"{f}: no speed in the name (speeds_v<v>.yaml)")
+            sys.exit(f"{f}: no speed in the name (speeds_v<v>.yaml or v<v>.yaml)")
         runs.append((float(m.group(1)), read_set(f)))
     runs.sort()
     xs = [v for v, _ in runs]
     # the gait's parameters; the push-recovery weights are only switched off in these files
-    names = [n for n in runs[0][1] if not n.startswith("push_recovery.")]
+    # (and the speed command a continuation stage, docs/b4lc/steps, carries itself)
+    names = [n for n in runs[0][1]
+             if not n.startswith("push_recovery.") and n != "brain.v_cmd.value"]
     if not as_yaml:
         print("| parameter | " + " | ".join(f"v {v:g}" for v in xs)
               + " | intercept a | slope b (per m/s) | R² |")

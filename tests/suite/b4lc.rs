@@ -415,6 +415,80 @@ fn the_speed_fit_follows_a_speed_change_while_walking() {
 }
 
 #[test]
+fn the_continuations_stage_points_walk_above_the_fits_range() {
+    // scripts/b4lc_speed_steps.sh: the fit walks at 1.25 m/s for 25 s, then each stage's point
+    // of docs/b4lc/steps (searched from the walk that ran the stages before it) takes over
+    // for 15 s at its own command. Each stage's speed is the CoM's mean forward speed over
+    // its last 10 s. From standing the fit falls within 9 s at 1.375 m/s and above
+    // (docs/b4lc.md, "Upward by continuation").
+    const STAGES: [(&str, f64); 4] = [
+        ("v1.3", 1.3),
+        ("v1.375", 1.375),
+        ("v1.5", 1.5),
+        ("v1.625", 1.625),
+    ];
+    let mut args: Vec<String> = [
+        "--set-file",
+        "docs/b4lc/speeds_fit.yaml",
+        "--set",
+        "v_cmd=1.25",
+    ]
+    .map(String::from)
+    .to_vec();
+    for (k, (name, _)) in STAGES.iter().enumerate() {
+        let file = root().join(format!("docs/b4lc/steps/{name}.yaml"));
+        let set: Vec<String> = std::fs::read_to_string(file)
+            .unwrap()
+            .lines()
+            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+            .map(|l| l.replacen(": ", "=", 1))
+            .collect();
+        args.push("--at".into());
+        args.push(format!("{} s:{}", 25 + 15 * k, set.join(",")));
+    }
+    let end = 25 + 15 * STAGES.len();
+    let dir = super::scratch("b4lc-steps");
+    args.extend(
+        [
+            "--duration",
+            &format!("{end} s"),
+            "--plot",
+            dir.to_str().unwrap(),
+        ]
+        .map(String::from),
+    );
+    let (out, report) = run_cli(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(figure(&report, "falls"), 0.0, "{out}");
+    let trace = std::fs::read_to_string(dir.join("trace.csv")).unwrap();
+    let head: Vec<&str> = trace.lines().next().unwrap().split(',').collect();
+    let vx = head.iter().position(|c| *c == "robot.com_vx").unwrap();
+    let speed = |from: f64, to: f64| {
+        let v: Vec<f64> = trace
+            .lines()
+            .skip(1)
+            .filter_map(|l| {
+                let row: Vec<&str> = l.split(',').collect();
+                let t: f64 = row[0].parse().ok()?;
+                (t >= from && t < to).then(|| row[vx].parse().ok())?
+            })
+            .collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    let speeds: Vec<f64> = (0..STAGES.len())
+        .map(|k| speed(30.0 + 15.0 * k as f64, 40.0 + 15.0 * k as f64))
+        .collect();
+    eprintln!("stage speeds {speeds:?}");
+    // Measured: 1.272, 1.319, 1.352, 1.342 m/s. Every stage after the first walks faster than
+    // 1.3 m/s, beyond the fit's best (1.20 m/s over 60 s at 1.25 m/s) and the first stage's;
+    // 1.375 m/s is within the 10 %, 1.5 and 1.625 m/s are not (−9.9 %, −17.4 %).
+    assert!(
+        speeds[1..].iter().all(|&v| v > 1.3 && v > speeds[0]),
+        "{speeds:?}"
+    );
+    assert!((speeds[1] / STAGES[1].1 - 1.0).abs() <= 0.1, "{speeds:?}");
+}
+
+#[test]
 fn the_walking_direction_turns_the_path_while_walking() {
     // Walking Direction (the GUI's slider) is Control Pelvis Yaw's target: changed at 2 s to
     // ±0.3 rad, the path turns with it. Measured by the plant (lateral drift of the CoM from

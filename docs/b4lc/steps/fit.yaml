@@ -1,0 +1,19 @@
+# least-squares fit against v_cmd over the continuation's stages docs/b4lc/steps/v*.yaml (python3 scripts/b4lc_speed_fit.py --yaml docs/b4lc/steps/v*.yaml); docs/b4lc.md "Upward by continuation"
+propel_amp: "21.041 N·m + 11.648 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.82
+propel_t1: "269.92 ms - 93.695 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.68
+propel_t2: "293.39 ms - 4.4166 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.05
+propel_t3: "600.33 ms - 119.55 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.99
+lift_amp: "-70.129 N·m - 32.017 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.82
+lift_t1: "110.36 ms - 36.372 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.87
+lift_t2: "131.72 ms + 33.95 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.98
+lift_t3: "270.83 ms + 55.049 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.62
+wa_amp: "-19.478 N·m + 1.1247 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.09
+wa_t1: "48.465 ms - 12.82 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.90
+wa_t2: "38.459 ms + 38.309 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.76
+wa_t3: "239.62 ms - 46.448 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.90
+psi0: "0.018618 rad + 0.048427 rad * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.74
+place_kv: "0.19469 rad·s/m - 0.012773 rad·s/m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.24
+place_kd: "0.042276 rad/m + 0.33822 rad/m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.75
+fv_gain: "-248.01 N + 61.158 N * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.29
+propel_com: "9.5284 cm - 1.4257 cm * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.10
+trunk_lean: "-0.0050397 rad - 0.014745 rad * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.13

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Issue 16, result 2, the upper range by continuation: PSO of the 18 gait parameters at speeds
+# that rise in small stages, each stage's search centred on the stage before's best point and
+# started from a walk that already runs it.
+#
+#   bash scripts/b4lc_speed_steps.sh [PARTICLES] [ITERATIONS] [SEED] [SPEEDS…]
+#
+# The walk every rollout of stage k starts from (`optimize --from`, changes by `--at`): the fit
+# (docs/b4lc/speeds_fit.yaml) at v_cmd 1.25 m/s for 25 s, then each earlier stage's best point
+# at its own speed for HOLD (15 s) in turn. Stage k's rollouts then run its speed and their own
+# 18 values for DURATION (30 s). The ranges are the stage before's best ± WIDTH (0.15) of
+# scripts/b4lc_speeds.sh's ranges, kept apart where a pattern's T1 < T2 < T3 must hold; the
+# first stage is centred on the fit at 1.25 m/s. Objective and constraint as b4lc_speeds.sh.
+# Writes out/b4lc/speed_steps/v<V>/ (log, best.yaml, and walk.txt: that stage's best walked
+# 60 s after the same warm-up, its 5 s windows' speed and the plant's falls and gait figures).
+# A stage whose best.yaml is already there is not searched again (the chain goes on from it), so
+# a run can be continued with more speeds, or a stage redone by deleting its folder.
+# BEST=docs/b4lc/steps takes every stage's point from that folder's v<V>[_n].yaml (the committed
+# ones) and only walks the chain and its 60 s checks (~1 min per stage).
+# Measured (seed 1, 12 × 10, DURATION=60s, docs/b4lc.md "Upward by continuation"): see there.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+particles=${1:-12}
+iterations=${2:-10}
+seed=${3:-1}
+shift $(( $# < 3 ? $# : 3 ))
+speeds=("$@")
+[ ${#speeds[@]} -gt 0 ] || speeds=(1.3 1.35 1.4 1.45 1.5 1.55 1.6 1.625)
+spinet=${SPINET:-target/release/spinet}
+duration=${DURATION:-30s}
+hold=${HOLD:-15}
+width=${WIDTH:-0.15}
+objective=${OBJECTIVE:-"$(cat scripts/b4lc_objective22.txt)"}
+root=out/b4lc/speed_steps
+mkdir -p "$root"
+
+# NAME=LO:HI of the 18, as scripts/b4lc_speeds.sh searches them from standing.
+ranges="propel_amp=20 N·m:60 N·m
+propel_t1=100 ms:260 ms
+propel_t2=265 ms:400 ms
+propel_t3=405 ms:560 ms
+lift_amp=-140 N·m:-60 N·m
+lift_t1=20 ms:90 ms
+lift_t2=100 ms:245 ms
+lift_t3=250 ms:400 ms
+wa_amp=-40 N·m:-5 N·m
+wa_t1=20 ms:70 ms
+wa_t2=75 ms:140 ms
+wa_t3=145 ms:260 ms
+psi0=0 rad:0.3 rad
+place_kv=0.1 rad·s/m:0.4 rad·s/m
+place_kd=0.1 rad/m:0.7 rad/m
+fv_gain=-300 N:-40 N
+propel_com=0 cm:9 cm
+trunk_lean=-0.15 rad:0.05 rad"
+
+# The 18 values of the fit at 1.25 m/s, `name: value unit` lines (the first stage's centre).
+python3 - > "$root/start.yaml" <<'EOF'
+import re
+for line in open("docs/b4lc/speeds_fit.yaml"):
+    m = re.match(r'(\w+): "(\S+) (\S+) ([+-]) (\S+) \S+ \* \$v_cmd"', line)
+    if m:
+        name, a, unit, sign, b = m.groups()
+        v = float(a) + (1 if sign == "+" else -1) * float(b) * 1.25
+        print(f"{name}: {v!r} {unit}")
+EOF
+
+# --param options centred on the values in $1, one per line.
+centred() {
+  RANGES="$ranges" WIDTH="$width" python3 - "$1" <<'EOF'
+import os, re, sys
+best = {}
+for line in open(sys.argv[1]):
+    m = re.match(r'(\w+): (\S+)', line)
+    if m and not line.startswith('#'):
+        best[m.group(1)] = float(m.group(2))
+rows = []
+for r in os.environ["RANGES"].splitlines():
+    name, span = r.split("=")
+    lo, hi = span.split(":")
+    unit = lo.split()[1]
+    rows.append((name, float(lo.split()[0]), float(hi.split()[0]), unit))
+w = float(os.environ["WIDTH"])
+for name, lo, hi, unit in rows:
+    c = best[name]
+    h = w * (hi - lo)
+    # T1 < T2 < T3 of one pattern: no range reaches past the midpoint to its neighbour.
+    m = re.match(r'(\w+)_t(\d)$', name)
+    if m:
+        for d in (-1, 1):
+            n = f"{m.group(1)}_t{int(m.group(2)) + d}"
+            if n in best:
+                h = min(h, 0.45 * abs(best[n] - c))
+    print(f"--param\n{name}={c - h!r} {unit}:{c + h!r} {unit}")
+EOF
+}
+
+# A best.yaml's values as `--at` assignments, `a=v u,b=w u,…`.
+assignments() { grep -v '^#' "$1" | sed 's/: /=/' | paste -sd, -; }
+
+warm=(--set v_cmd=1.25 --set-file docs/b4lc/speeds_fit.yaml)
+changes=()
+t=25
+centre=$root/start.yaml
+seen=()
+for v in "${speeds[@]}"; do
+  # a speed given again is a further stage at it, centred on the last: v<V>_2, v<V>_3, …
+  name=v$v
+  seen+=("$v")
+  n=$(printf '%s\n' "${seen[@]}" | grep -cxF "$v")
+  [ "$n" = 1 ] || name=v${v}_$n
+  out=$root/$name
+  mapfile -t params < <(centred "$centre")
+  if [ -n "${BEST:-}" ]; then
+    mkdir -p "$out"
+    cp "$BEST/$name.yaml" "$out/best.yaml"
+  elif [ -f "$out/best.yaml" ]; then
+    echo "$name: $out/best.yaml is there, reused (delete it to search this stage again)"
+  else
+    nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso "${warm[@]}" "${changes[@]}" \
+      --from "${t}s" --param "brain.v_cmd.value=$v:$(awk -v v="$v" 'BEGIN { print v + 1e-5 }')" \
+      "${params[@]}" --minimize "$objective" --constraint "robot.steps>=35" \
+      --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
+      --jobs 2 --out "$out"
+  fi
+  "$spinet" run networks/b4lc.yaml "${warm[@]}" "${changes[@]}" --at "$t s:$(assignments "$out/best.yaml")" \
+    --duration "$(( t + 60 ))s" --plot "$out/walk" --trace-every 10 > "$out/walk.txt"
+  awk -F, -v from="$t" 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "time") ct = i; if ($i == "robot.com_vx") cv = i } next }
+    $ct >= from { w = int(($ct - from) / 5); n[w]++; v[w] += $cv; if (w > last) last = w }
+    END { for (w = 0; w <= last; w++) if (n[w] > 0) { printf "%3d-%3d s after the change  speed %.3f\n", 5 * w, 5 * w + 5, v[w] / n[w]; s += v[w] / n[w]; k++ }
+          if (k) printf "mean of the %d windows %.3f\n", k, s / k }' "$out/walk/trace.csv" | tee -a "$out/walk.txt"
+  grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_time_mean) ' "$out/walk.txt" || true
+  changes+=(--at "$t s:$(assignments "$out/best.yaml")")
+  t=$(( t + hold ))
+  centre=$out/best.yaml
+done
