@@ -110,6 +110,7 @@ for v in "${speeds[@]}"; do
   n=$(printf '%s\n' "${seen[@]}" | grep -cxF "$v")
   [ "$n" = 1 ] || name=v${v}_$n
   out=$root/$name
+  echo "== stage $name (v_cmd $v m/s), from the walk at $t s"
   mapfile -t params < <(centred "$centre")
   if [ -n "${BEST:-}" ]; then
     mkdir -p "$out"

@@ -151,10 +151,17 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
             return USAGE;
         }
     }
+    if !a.at.is_empty() && a.from.is_none() {
+        eprintln!(
+            "error: --at changes parameters during the --from warm-up: give --from TIME too \
+             (the rollouts start at TIME)"
+        );
+        return USAGE;
+    }
     let from = a.from.unwrap_or(0.0);
     if let Some((t, _)) = a.at.iter().find(|(t, _)| *t >= from) {
         eprintln!(
-            "error: --at {} s is not before --from {} s: its changes are the warm-up's",
+            "error: --at {} s is not before --from {} s: --at changes the warm-up, which ends there",
             fmt_num(*t),
             fmt_num(from)
         );

@@ -1023,7 +1023,7 @@ fn at_changes_the_warm_up_and_the_rollouts_run_with_the_change_in_force() {
     );
     refused(
         &clock_bowl(&scratch("opt-at-alone"), &["--at", "0.25 s:one.value=3"]),
-        "--from",
+        "--at changes parameters during the --from warm-up: give --from TIME too",
     );
 }
 
