@@ -93,6 +93,17 @@ pub struct Change {
     pub writes: Vec<(Slot, f64)>,
 }
 
+/// Make every change of `changes` from `*next` on that is due by `tick` (ticks run so far),
+/// in order; `*next` moves past them.
+pub fn apply_due(changes: &[Change], next: &mut usize, tick: u64, exec: &mut Executor) {
+    while *next < changes.len() && changes[*next].tick <= tick {
+        for &(s, v) in &changes[*next].writes {
+            exec.set(s, v);
+        }
+        *next += 1;
+    }
+}
+
 /// Resolve `--at` changes: compile the network with the overrides in force after each change
 /// and set, at its tick, every bindable parameter slot whose value differs. A change that also
 /// alters a non-bindable parameter cannot happen while running and is refused.
@@ -383,12 +394,7 @@ pub fn run(a: RunArgs, reg: &Registry) -> u8 {
             }
         }
         let t = e.ticks();
-        while next < changes.len() && changes[next].tick <= t {
-            for &(s, v) in &changes[next].writes {
-                e.set(s, v);
-            }
-            next += 1;
-        }
+        apply_due(&changes, &mut next, t, e);
         if t % bar_every == 0 {
             bar.set_position(t);
             bar.set_message(format!("{:.0} s", t as f64 * dt));

@@ -9,7 +9,7 @@
 
 use super::objective::Objective;
 use crate::cli::{fall_flags, Compile};
-use crate::run::Change;
+use crate::run::{apply_due, Change};
 use spinet_engine::kind::Registry;
 use spinet_engine::{compile_file, Executor, Program, Snapshot};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -179,12 +179,7 @@ pub fn warm_up(
     let fallen = fall_flags(program, reg);
     let mut next = 0;
     for k in 0..(time / program.dt).round() as u64 {
-        while next < changes.len() && changes[next].tick <= k {
-            for &(s, v) in &changes[next].writes {
-                exec.set(s, v);
-            }
-            next += 1;
-        }
+        apply_due(changes, &mut next, k, &mut exec);
         exec.tick();
         if k % 100 == 99 && fallen.iter().any(|&s| exec.get(s) > 0.5) {
             return Err(format!(
