@@ -9,7 +9,7 @@
 # (docs/b4lc/speeds_fit.yaml) at v_cmd 1.25 m/s for 25 s, then each earlier stage's best point
 # at its own speed for HOLD (15 s) in turn. Stage k's rollouts then run its speed and their own
 # 18 values for DURATION (30 s). The ranges are the stage before's best ± WIDTH (0.15) of
-# scripts/b4lc_speeds.sh's ranges, kept apart where a pattern's T1 < T2 < T3 must hold; the
+# scripts/b4lc_ranges.txt's ranges, kept apart where a pattern's T1 < T2 < T3 must hold; the
 # first stage is centred on the fit at 1.25 m/s. Objective and constraint as b4lc_speeds.sh.
 # Writes out/b4lc/speed_steps/v<V>/ (log, best.yaml, and walk.txt: that stage's best walked
 # 60 s after the same warm-up, its 5 s windows' speed and the plant's falls and gait figures).
@@ -35,24 +35,7 @@ root=out/b4lc/speed_steps
 mkdir -p "$root"
 
 # NAME=LO:HI of the 18, as scripts/b4lc_speeds.sh searches them from standing.
-ranges="propel_amp=20 N·m:60 N·m
-propel_t1=100 ms:260 ms
-propel_t2=265 ms:400 ms
-propel_t3=405 ms:560 ms
-lift_amp=-140 N·m:-60 N·m
-lift_t1=20 ms:90 ms
-lift_t2=100 ms:245 ms
-lift_t3=250 ms:400 ms
-wa_amp=-40 N·m:-5 N·m
-wa_t1=20 ms:70 ms
-wa_t2=75 ms:140 ms
-wa_t3=145 ms:260 ms
-psi0=0 rad:0.3 rad
-place_kv=0.1 rad·s/m:0.4 rad·s/m
-place_kd=0.1 rad/m:0.7 rad/m
-fv_gain=-300 N:-40 N
-propel_com=0 cm:9 cm
-trunk_lean=-0.15 rad:0.05 rad"
+ranges=$(grep -v '^#' scripts/b4lc_ranges.txt)
 
 # The 18 values of the fit at 1.25 m/s, `name: value unit` lines (the first stage's centre).
 python3 - > "$root/start.yaml" <<'EOF'

@@ -34,14 +34,12 @@ duration=${DURATION:-$([ -z "${FROM_V:-}" ] && echo 16s || echo 30s)}
 min_steps=${MIN_STEPS:-35}
 objective=${OBJECTIVE:-"$(cat scripts/b4lc_objective22.txt)"}
 nparams=${PARAMS:-18}
-extra=()
+# the ranges: scripts/b4lc_ranges.txt, its first 12 (motor patterns) or all 18
+ranges=()
+while read -r r; do ranges+=(--param "$r"); done < <(grep -v '^#' scripts/b4lc_ranges.txt | head -n "$nparams")
 tag=speeds
 dest=docs/b4lc
-if [ "$nparams" = 18 ]; then
-  extra=(--param "psi0=0 rad:0.3 rad" --param "place_kv=0.1 rad·s/m:0.4 rad·s/m"
-    --param "place_kd=0.1 rad/m:0.7 rad/m" --param "fv_gain=-300 N:-40 N"
-    --param "propel_com=0 cm:9 cm" --param "trunk_lean=-0.15 rad:0.05 rad")
-else
+if [ "$nparams" != 18 ]; then
   tag=speeds$nparams
   dest=docs/b4lc/speeds
 fi
@@ -56,17 +54,9 @@ for v in "${speeds[@]}"; do
   else
     start=(--set "v_cmd=$v" --set-file docs/b4lc/push_untrained.yaml)
   fi
-  # ranges: result 1's widened downwards (T's) and upwards (amplitudes) for the speed range,
-  # the T's of each pattern kept ordered by disjoint ranges
   # (on the network without its push-recovery reflexes; the set-file written keeps them off.
   # FROM_V: with them, but they act only up to pr_v_max 1 m/s)
-  nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso "${start[@]}" \
-    --param "propel_amp=20 N·m:60 N·m" --param "propel_t1=100 ms:260 ms" \
-    --param "propel_t2=265 ms:400 ms" --param "propel_t3=405 ms:560 ms" \
-    --param "lift_amp=-140 N·m:-60 N·m" --param "lift_t1=20 ms:90 ms" \
-    --param "lift_t2=100 ms:245 ms" --param "lift_t3=250 ms:400 ms" \
-    --param "wa_amp=-40 N·m:-5 N·m" --param "wa_t1=20 ms:70 ms" \
-    --param "wa_t2=75 ms:140 ms" --param "wa_t3=145 ms:260 ms" "${extra[@]}" \
+  nice -n 10 "$spinet" optimize networks/b4lc.yaml --method pso "${start[@]}" "${ranges[@]}" \
     --minimize "$objective" \
     --constraint "robot.steps>=$min_steps" \
     --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
