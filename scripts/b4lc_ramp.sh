@@ -37,7 +37,7 @@ if [ -n "${ABOVE:-}" ]; then
     n = int((t1 - t0) / dt + 0.5)
     for (i = 1; i <= n; i++) if (v0 + (v1 - v0) * i / n > s) { printf "%.4f", t0 + i * dt; exit } }')
   [ -n "$when" ] || { echo "ABOVE: the ramp never exceeds $switch m/s" >&2; exit 2; }
-  ats+=(--at "$when s:$(grep -v '^#' "$ABOVE" | sed 's/  *#.*//; s/: "/=/; s/"$//' | paste -sd, -)")
+  ats+=(--at "$when s:@$ABOVE")
 fi
 mkdir -p "$out"
 # shellcheck disable=SC2086

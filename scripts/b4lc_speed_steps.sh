@@ -78,9 +78,6 @@ for name, lo, hi, unit in rows:
 EOF
 }
 
-# A best.yaml's values as `--at` assignments, `a=v u,b=w u,…`.
-assignments() { grep -v '^#' "$1" | sed 's/: /=/' | paste -sd, -; }
-
 warm=(--set v_cmd=1.25 --set-file docs/b4lc/speeds_fit.yaml)
 changes=()
 t=25
@@ -107,14 +104,14 @@ for v in "${speeds[@]}"; do
       --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
       --jobs 2 --out "$out"
   fi
-  "$spinet" run networks/b4lc.yaml "${warm[@]}" "${changes[@]}" --at "$t s:$(assignments "$out/best.yaml")" \
+  "$spinet" run networks/b4lc.yaml "${warm[@]}" "${changes[@]}" --at "$t s:@$out/best.yaml" \
     --duration "$(( t + 60 ))s" --plot "$out/walk" --trace-every 10 > "$out/walk.txt"
   awk -F, -v from="$t" 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "time") ct = i; if ($i == "robot.com_vx") cv = i } next }
     $ct >= from { w = int(($ct - from) / 5); n[w]++; v[w] += $cv; if (w > last) last = w }
     END { for (w = 0; w <= last; w++) if (n[w] > 0) { printf "%3d-%3d s after the change  speed %.3f\n", 5 * w, 5 * w + 5, v[w] / n[w]; s += v[w] / n[w]; k++ }
           if (k) printf "mean of the %d windows %.3f\n", k, s / k }' "$out/walk/trace.csv" | tee -a "$out/walk.txt"
   grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_time_mean) ' "$out/walk.txt" || true
-  changes+=(--at "$t s:$(assignments "$out/best.yaml")")
+  changes+=(--at "$t s:@$out/best.yaml")
   t=$(( t + hold ))
   centre=$out/best.yaml
 done

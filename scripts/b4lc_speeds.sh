@@ -62,7 +62,7 @@ for v in "${speeds[@]}"; do
     --duration "$duration" --particles "$particles" --iterations "$iterations" --seed "$seed" \
     --jobs 2 --out "$out"
   if [ -n "$from_v" ]; then
-    changes="${from%s} s:$(grep -v '^#' "$out/best.yaml" | sed 's/: /=/' | paste -sd, -)"
+    changes="${from%s} s:@$out/best.yaml"
     "$spinet" run networks/b4lc.yaml "${start[@]:0:4}" --at "$changes" \
       --duration "$(( ${from%s} + 60 ))s" --plot "$out/walk" --trace-every 10 > "$out/walk.txt"
     awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "time") ct = i; if ($i == "robot.com_vx") cv = i; if ($i == "brain.v_cmd.y") cc = i } next }

@@ -6,7 +6,8 @@
 //! `--plot` is given. `--at` changes parameters at a simulated time while the network runs.
 
 use crate::cli::{
-    compile_or_report, fmt_num, parse_duration, parse_set, plants, Compile, INVALID, USAGE,
+    compile_or_report, fmt_num, parse_duration, parse_set, parse_set_file, plants, Compile,
+    INVALID, USAGE,
 };
 use crate::figures;
 use clap::{Args, ValueEnum};
@@ -35,7 +36,8 @@ pub struct RunArgs {
     #[command(flatten)]
     compile: Compile,
     /// Change parameters while running, e.g. `--at '10 s:G_M_h=3.0,Theta_ES_h=110 deg'`
-    /// (repeatable). A network parameter can change when everything it sets is bindable.
+    /// (repeatable); `@FILE.yaml` is a set-file's lines (`--at '25 s:@out/x/best.yaml'`).
+    /// A network parameter can change when everything it sets is bindable.
     #[arg(long = "at", value_name = "TIME:PATH=VALUE[,...]", value_parser = parse_at)]
     at: Vec<(f64, Vec<(String, String)>)>,
     /// Write the trace (trace.csv) and figures (PNG) into this folder [default with a plant:
@@ -72,16 +74,21 @@ enum ClockArg {
     Wall,
 }
 
-/// `TIME:PATH=VALUE[,PATH=VALUE...]`.
+/// `TIME:PATH=VALUE[,PATH=VALUE...]`, where an item `@FILE.yaml` stands for the `PATH: VALUE`
+/// lines of a set-file (what `--set-file` reads: a best.yaml of `spinet optimize`, a fit), so a
+/// saved point goes in force mid-run without being spelled out.
 pub fn parse_at(s: &str) -> Result<(f64, Vec<(String, String)>), String> {
-    let (t, rest) = s
-        .split_once(':')
-        .ok_or_else(|| format!("`{s}` is not TIME:PATH=VALUE (e.g. `10 s:G_M_h=3.0`)"))?;
+    let (t, rest) = s.split_once(':').ok_or_else(|| {
+        format!("`{s}` is not TIME:PATH=VALUE (e.g. `10 s:G_M_h=3.0` or `10 s:@best.yaml`)")
+    })?;
     let t = parse_duration(t)?;
-    let sets = rest
-        .split(',')
-        .map(parse_set)
-        .collect::<Result<Vec<_>, _>>()?;
+    let mut sets = Vec::new();
+    for item in rest.split(',') {
+        match item.trim().strip_prefix('@') {
+            Some(file) => sets.extend(parse_set_file(file)?.0),
+            None => sets.push(parse_set(item)?),
+        }
+    }
     Ok((t, sets))
 }
 

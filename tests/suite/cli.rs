@@ -119,6 +119,52 @@ fn run_writes_a_deterministic_trace() {
 }
 
 #[test]
+fn at_takes_a_set_file_as_its_changes() {
+    // `--at 'T:@FILE'` makes the set-file's lines the change: the same trace as spelling
+    // them out, and different from no change at all.
+    let dir = scratch("at_file");
+    let set = dir.join("point.yaml");
+    std::fs::write(&set, "legs.mirror.k: -2\nlegs.left.drive.k: 2\n").unwrap();
+    let at_file = format!("0.5 s:@{}", set.display());
+    let trace = |name: &str, at: &[&str]| {
+        let f = dir.join(name);
+        let mut args = vec![
+            "run",
+            "networks/examples/engine.yaml",
+            "--duration",
+            "1.5 s",
+            "--trace",
+            f.to_str().unwrap(),
+        ];
+        args.extend(at);
+        let out = spinet(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        std::fs::read_to_string(f).unwrap()
+    };
+    let by_file = trace("file.csv", &["--at", &at_file]);
+    let spelled = trace(
+        "spelled.csv",
+        &["--at", "0.5 s:legs.mirror.k=-2,legs.left.drive.k=2"],
+    );
+    assert_eq!(by_file, spelled);
+    assert_ne!(by_file, trace("none.csv", &[]));
+    // A missing file is a usage error that names it.
+    let out = spinet(&[
+        "run",
+        "networks/examples/engine.yaml",
+        "--no-plot",
+        "--at",
+        "0.5 s:@no/such/point.yaml",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("no/such/point.yaml"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
 fn run_selects_signals_and_rejects_unknown_ones() {
     let f = scratch("sel").join("s.csv");
     let out = spinet(&[
