@@ -1,6 +1,7 @@
 //! The `spinet` command: its subcommands, exit codes and the shipped files.
 
 use super::{root, scratch, shipped_networks, spinet};
+use std::path::Path;
 
 fn stdout(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
@@ -93,27 +94,30 @@ fn schema_file_is_fresh() {
     assert!(v["properties"]["modules"].is_object());
 }
 
+/// `spinet run` of the engine example for 1.5 s with `extra` options, its trace written to
+/// `file`: the trace's text (the run must succeed).
+fn engine_trace(file: &Path, extra: &[&str]) -> String {
+    let mut args = vec![
+        "run",
+        "networks/examples/engine.yaml",
+        "--duration",
+        "1.5 s",
+        "--trace",
+        file.to_str().unwrap(),
+    ];
+    args.extend(extra);
+    let out = spinet(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("ran 1500 ticks = 1.5 s simulated"), "{text}");
+    std::fs::read_to_string(file).unwrap()
+}
+
 #[test]
 fn run_writes_a_deterministic_trace() {
     let dir = scratch("run");
-    let (a, b) = (dir.join("a.csv"), dir.join("b.csv"));
-    for f in [&a, &b] {
-        let out = spinet(&[
-            "run",
-            "networks/examples/engine.yaml",
-            "--duration",
-            "1.5 s",
-            "--trace",
-            f.to_str().unwrap(),
-            "--set",
-            "omega=20",
-        ]);
-        assert!(out.status.success(), "{}", stderr(&out));
-        let text = stdout(&out);
-        assert!(text.contains("ran 1500 ticks = 1.5 s simulated"), "{text}");
-    }
-    let ta = std::fs::read_to_string(&a).unwrap();
-    assert_eq!(ta, std::fs::read_to_string(&b).unwrap());
+    let ta = engine_trace(&dir.join("a.csv"), &["--set", "omega=20"]);
+    assert_eq!(ta, engine_trace(&dir.join("b.csv"), &["--set", "omega=20"]));
     assert_eq!(ta.lines().count(), 1501);
     assert!(ta.starts_with("time,source.y,"));
 }
@@ -126,21 +130,7 @@ fn at_takes_a_set_file_as_its_changes() {
     let set = dir.join("point.yaml");
     std::fs::write(&set, "legs.mirror.k: -2\nlegs.left.drive.k: 2\n").unwrap();
     let at_file = format!("0.5 s:@{}", set.display());
-    let trace = |name: &str, at: &[&str]| {
-        let f = dir.join(name);
-        let mut args = vec![
-            "run",
-            "networks/examples/engine.yaml",
-            "--duration",
-            "1.5 s",
-            "--trace",
-            f.to_str().unwrap(),
-        ];
-        args.extend(at);
-        let out = spinet(&args);
-        assert!(out.status.success(), "{}", stderr(&out));
-        std::fs::read_to_string(f).unwrap()
-    };
+    let trace = |name: &str, at: &[&str]| engine_trace(&dir.join(name), at);
     let by_file = trace("file.csv", &["--at", &at_file]);
     let spelled = trace(
         "spelled.csv",
