@@ -437,14 +437,8 @@ fn the_continuations_stage_points_walk_above_the_fits_range() {
     .to_vec();
     for (k, (name, _)) in STAGES.iter().enumerate() {
         let file = root().join(format!("docs/b4lc/steps/{name}.yaml"));
-        let set: Vec<String> = std::fs::read_to_string(file)
-            .unwrap()
-            .lines()
-            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-            .map(|l| l.replacen(": ", "=", 1))
-            .collect();
         args.push("--at".into());
-        args.push(format!("{} s:{}", 25 + 15 * k, set.join(",")));
+        args.push(format!("{} s:@{}", 25 + 15 * k, file.display()));
     }
     let end = 25 + 15 * STAGES.len();
     let dir = super::scratch("b4lc-steps");
