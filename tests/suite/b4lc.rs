@@ -414,19 +414,14 @@ fn the_speed_fit_follows_a_speed_change_while_walking() {
     assert!(figure(&report, "steps") >= 6.0, "{out}"); // measured: 9
 }
 
-#[test]
-fn the_continuations_stage_points_walk_above_the_fits_range() {
-    // scripts/b4lc_speed_steps.sh: the fit walks at 1.25 m/s for 25 s, then each stage's point
-    // of docs/b4lc/steps (searched from the walk that ran the stages before it) takes over
-    // for 15 s at its own command. Each stage's speed is the CoM's mean forward speed over
-    // its last 10 s. From standing the fit falls within 9 s at 1.375 m/s and above
-    // (docs/b4lc.md, "Upward by continuation").
-    const STAGES: [(&str, f64); 4] = [
-        ("v1.3", 1.3),
-        ("v1.375", 1.375),
-        ("v1.5", 1.5),
-        ("v1.625", 1.625),
-    ];
+/// scripts/b4lc_speed_steps.sh's chain: the fit walks at 1.25 m/s for 25 s, then each stage's
+/// point of docs/b4lc/steps (searched from the walk that ran the stages before it) takes over
+/// in turn, every stage for 15 s and the last for `last` s. The speed of each stage, the
+/// CoM's mean forward speed over its last 10 s, and the last stage's over all of its time.
+/// From standing the fit falls within 9 s at 1.375 m/s and above (docs/b4lc.md, "Upward by
+/// continuation").
+fn walk_stages(stages: &[&str], last: usize, scratch: &str) -> (Vec<f64>, f64) {
+    let start = |k: usize| 25 + 15 * k;
     let mut args: Vec<String> = [
         "--set-file",
         "docs/b4lc/speeds_fit.yaml",
@@ -435,42 +430,46 @@ fn the_continuations_stage_points_walk_above_the_fits_range() {
     ]
     .map(String::from)
     .to_vec();
-    for (k, (name, _)) in STAGES.iter().enumerate() {
+    for (k, name) in stages.iter().enumerate() {
         let file = root().join(format!("docs/b4lc/steps/{name}.yaml"));
         args.push("--at".into());
-        args.push(format!("{} s:@{}", 25 + 15 * k, file.display()));
+        args.push(format!("{} s:@{}", start(k), file.display()));
     }
-    let end = 25 + 15 * STAGES.len();
-    let dir = super::scratch("b4lc-steps");
-    args.extend(
-        [
-            "--duration",
-            &format!("{end} s"),
-            "--plot",
-            dir.to_str().unwrap(),
-        ]
-        .map(String::from),
-    );
+    let end = start(stages.len() - 1) + last;
+    let dir = super::scratch(scratch);
+    let plot = dir.to_str().unwrap();
+    args.extend(["--duration", &format!("{end} s"), "--plot", plot].map(String::from));
     let (out, report) = run_cli(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert_eq!(figure(&report, "falls"), 0.0, "{out}");
     let trace = std::fs::read_to_string(dir.join("trace.csv")).unwrap();
     let head: Vec<&str> = trace.lines().next().unwrap().split(',').collect();
     let vx = head.iter().position(|c| *c == "robot.com_vx").unwrap();
-    let speed = |from: f64, to: f64| {
+    let speed = |from: usize, to: usize| {
         let v: Vec<f64> = trace
             .lines()
             .skip(1)
             .filter_map(|l| {
                 let row: Vec<&str> = l.split(',').collect();
                 let t: f64 = row[0].parse().ok()?;
-                (t >= from && t < to).then(|| row[vx].parse().ok())?
+                (t >= from as f64 && t < to as f64).then(|| row[vx].parse().ok())?
             })
             .collect();
         v.iter().sum::<f64>() / v.len() as f64
     };
-    let speeds: Vec<f64> = (0..STAGES.len())
-        .map(|k| speed(30.0 + 15.0 * k as f64, 40.0 + 15.0 * k as f64))
-        .collect();
+    let ends = (1..stages.len()).map(start).chain([end]);
+    let speeds = ends.map(|t| speed(t - 10, t)).collect();
+    (speeds, speed(start(stages.len() - 1), end))
+}
+
+#[test]
+fn the_continuations_stage_points_walk_above_the_fits_range() {
+    const STAGES: [(&str, f64); 4] = [
+        ("v1.3", 1.3),
+        ("v1.375", 1.375),
+        ("v1.5", 1.5),
+        ("v1.625", 1.625),
+    ];
+    let (speeds, _) = walk_stages(&STAGES.map(|s| s.0), 15, "b4lc-steps");
     eprintln!("stage speeds {speeds:?}");
     // Measured: 1.272, 1.319, 1.352, 1.342 m/s. Every stage after the first walks faster than
     // 1.3 m/s, beyond the fit's best (1.20 m/s over 60 s at 1.25 m/s) and the first stage's;
@@ -480,6 +479,18 @@ fn the_continuations_stage_points_walk_above_the_fits_range() {
         "{speeds:?}"
     );
     assert!((speeds[1] / STAGES[1].1 - 1.0).abs() <= 0.1, "{speeds:?}");
+}
+
+#[test]
+fn a_second_stage_at_one_point_five_walks_it_within_ten_percent_for_a_minute() {
+    // The second 1.5 m/s stage (v1.5_2: searched from the walk that ran v1.5, within v1.5's
+    // values ± 7.5 % of each parameter's range) held for its 60 s check. Measured: 1.354 m/s
+    // (−9.7 %), no fall; v1.5 alone walked 1.345 m/s (−10.3 %). The margin is 0.3 %: the runs
+    // are deterministic, and a change to the network or plant that moves it means searching
+    // the stage again.
+    let (_, v) = walk_stages(&["v1.3", "v1.375", "v1.5", "v1.5_2"], 60, "b4lc-v1.5_2");
+    eprintln!("v1.5_2 over 60 s: {v} m/s");
+    assert!((v / 1.5 - 1.0).abs() <= 0.1, "{v} m/s");
 }
 
 #[test]

@@ -1,4 +1,4 @@
-# least-squares fit against v_cmd over the continuation's stages docs/b4lc/steps/v*.yaml (python3 scripts/b4lc_speed_fit.py --yaml docs/b4lc/steps/v*.yaml); docs/b4lc.md "Upward by continuation"
+# least-squares fit against v_cmd over the continuation's first chain of stages, docs/b4lc/steps/v1.3, v1.375, v1.5 and v1.625.yaml (python3 scripts/b4lc_speed_fit.py --yaml docs/b4lc/steps/v1.3.yaml docs/b4lc/steps/v1.375.yaml docs/b4lc/steps/v1.5.yaml docs/b4lc/steps/v1.625.yaml); docs/b4lc.md "Upward by continuation"
 propel_amp: "21.041 N·m + 11.648 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.82
 propel_t1: "269.92 ms - 93.695 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.68
 propel_t2: "293.39 ms - 4.4166 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.05
