@@ -72,9 +72,21 @@ pub struct SetFile(pub Vec<(String, String)>);
 
 /// A YAML map `PATH: VALUE` (a number or a quantity such as `117 deg`).
 pub fn parse_set_file(path: &str) -> Result<SetFile, String> {
+    if path.trim().is_empty() {
+        return Err(
+            "a set-file needs its name (`--set-file FILE.yaml`, `--at 'T:@FILE.yaml'`)".into(),
+        );
+    }
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-    let map: serde_yaml::Mapping =
-        serde_yaml::from_str(&text).map_err(|e| format!("{path}: not a YAML map: {e}"))?;
+    let value: serde_yaml::Value =
+        serde_yaml::from_str(&text).map_err(|e| format!("{path}: not YAML: {e}"))?;
+    let serde_yaml::Value::Mapping(map) = value else {
+        // Not serde's message: it quotes the whole document when that is one string.
+        return Err(format!(
+            "{path}: a set-file is a YAML map of `PATH: VALUE` lines (what `spinet optimize` \
+             writes as best.yaml), not a single value or a list"
+        ));
+    };
     let mut v = Vec::new();
     for (k, x) in map {
         let key = k

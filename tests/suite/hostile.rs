@@ -346,6 +346,33 @@ fn command_line_values_are_checked() {
     ]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("would never happen"), "{err}");
+    // Set-files, by --set-file or as `--at T:@FILE`: each mistake its own message.
+    for (arg, want) in [
+        ("1 s:@", "needs its name"),
+        (
+            "1 s:@tests/fixtures/set_files/none.yaml",
+            "none.yaml: No such file",
+        ),
+        (
+            "1 s:@tests/fixtures/set_files/a_list.yaml",
+            "is a YAML map of `PATH: VALUE` lines",
+        ),
+        (
+            "1 s:@tests/fixtures/set_files/nested.yaml",
+            "`G_M_h` is not a number or a word",
+        ),
+    ] {
+        let (code, err, _) = run(&["run", "networks/examples/engine.yaml", "--at", arg]);
+        assert_eq!(code, Some(2), "--at {arg}: {err}");
+        assert!(err.contains(want), "--at {arg}: {err}");
+    }
+    let list = "tests/fixtures/set_files/a_list.yaml";
+    let (code, err, _) = run(&["check", "networks/examples/engine.yaml", "--set-file", list]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("a_list.yaml: a set-file is a YAML map"),
+        "{err}"
+    );
     for rate in ["1e-300", "NaN", "inf", "2 s"] {
         let (code, err, _) = run(&["load", "networks/examples/engine.yaml", "--rate", rate]);
         assert_eq!(code, Some(2), "--rate {rate}: {err}");
