@@ -16,7 +16,7 @@
 # A stage whose best.yaml is already there is not searched again (the chain goes on from it), so
 # a run can be continued with more speeds, or a stage redone by deleting its folder.
 # BEST=docs/b4lc/steps takes every stage's point from that folder's v<V>[_n].yaml (the committed
-# ones) and only walks the chain and its 60 s checks (~1 min per stage).
+# ones) and only walks the chain and its 60 s checks (20–30 s per stage).
 # Measured (seed 1, 12 × 10, DURATION=60s, docs/b4lc.md "Upward by continuation"): see there.
 set -euo pipefail
 cd "$(dirname "$0")/.."

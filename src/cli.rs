@@ -80,12 +80,13 @@ pub fn parse_set_file(path: &str) -> Result<SetFile, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
     let value: serde_yaml::Value =
         serde_yaml::from_str(&text).map_err(|e| format!("{path}: not YAML: {e}"))?;
-    let serde_yaml::Value::Mapping(map) = value else {
+    const WHAT: &str = "a set-file is a YAML map of `PATH: VALUE` lines (what `spinet optimize` \
+                        writes as best.yaml)";
+    let map = match value {
+        serde_yaml::Value::Mapping(map) => map,
+        serde_yaml::Value::Null => return Err(format!("{path} is empty: {WHAT}")),
         // Not serde's message: it quotes the whole document when that is one string.
-        return Err(format!(
-            "{path}: a set-file is a YAML map of `PATH: VALUE` lines (what `spinet optimize` \
-             writes as best.yaml), not a single value or a list"
-        ));
+        _ => return Err(format!("{path}: {WHAT}, not a single value or a list")),
     };
     let mut v = Vec::new();
     for (k, x) in map {
@@ -96,7 +97,12 @@ pub fn parse_set_file(path: &str) -> Result<SetFile, String> {
             serde_yaml::Value::Number(n) => n.to_string(),
             serde_yaml::Value::String(s) => s,
             serde_yaml::Value::Bool(b) => b.to_string(),
-            _ => return Err(format!("{path}: `{key}` is not a number or a word")),
+            _ => {
+                return Err(format!(
+                    "{path}: the value of `{key}` is a list or a map; a set-file's value is a \
+                     number, a quantity such as `115 deg` or a word"
+                ))
+            }
         };
         v.push((key.to_string(), value));
     }

@@ -36,7 +36,8 @@ pub struct RunArgs {
     #[command(flatten)]
     compile: Compile,
     /// Change parameters while running, e.g. `--at '10 s:G_M_h=3.0,Theta_ES_h=110 deg'`
-    /// (repeatable); `@FILE.yaml` is a set-file's lines (`--at '25 s:@out/x/best.yaml'`).
+    /// (repeatable); `@FILE.yaml` is a set-file's lines (`--at '25 s:@out/x/best.yaml'`), and
+    /// of a path given twice the later item wins.
     /// A network parameter can change when everything it sets is bindable.
     #[arg(long = "at", value_name = "TIME:PATH=VALUE[,...]", value_parser = parse_at)]
     at: Vec<(f64, Vec<(String, String)>)>,
@@ -85,7 +86,7 @@ pub fn parse_at(s: &str) -> Result<(f64, Vec<(String, String)>), String> {
     let mut sets = Vec::new();
     for item in rest.split(',') {
         match item.trim().strip_prefix('@') {
-            Some(file) => sets.extend(parse_set_file(file)?.0),
+            Some(file) => sets.extend(parse_set_file(file.trim())?.0),
             None => sets.push(parse_set(item)?),
         }
     }

@@ -42,8 +42,9 @@ pub struct OptimizeArgs {
     #[arg(long, value_parser = parse_duration, value_name = "TIME")]
     pub(super) from: Option<f64>,
     /// Change parameters during the --from warm-up, as `spinet run --at` does (repeatable;
-    /// each time before --from): e.g. walk one gait, switch to another and start the
-    /// rollouts from there. The rollouts run with every change in force.
+    /// each time before --from; `@FILE.yaml` is a set-file's lines): e.g. walk one gait,
+    /// switch to another and start the rollouts from there. The rollouts run with every
+    /// change in force.
     #[arg(long = "at", value_name = "TIME:PATH=VALUE[,...]", value_parser = crate::run::parse_at)]
     pub(super) at: Vec<(f64, Vec<(String, String)>)>,
     /// Simulated time of each rollout [default: the network's `duration:`, else 10 s].

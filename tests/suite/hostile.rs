@@ -359,7 +359,15 @@ fn command_line_values_are_checked() {
         ),
         (
             "1 s:@tests/fixtures/set_files/nested.yaml",
-            "`G_M_h` is not a number or a word",
+            "the value of `G_M_h` is a list or a map",
+        ),
+        (
+            "1 s:@tests/fixtures/set_files/empty.yaml",
+            "empty.yaml is empty",
+        ),
+        (
+            "1 s: @ tests/fixtures/set_files/empty.yaml",
+            "empty.yaml is empty",
         ),
     ] {
         let (code, err, _) = run(&["run", "networks/examples/engine.yaml", "--at", arg]);
