@@ -34,15 +34,26 @@ pub struct Compile {
 impl Compile {
     /// The compile options with `extra` overrides after the command line's.
     pub fn options_with(&self, extra: &[(String, String)]) -> Options {
+        // A set-file's path is named in its overrides' errors unless a later one replaces it.
+        let mut origins = std::collections::HashMap::new();
+        for f in &self.set_file {
+            for (k, _) in &f.sets {
+                origins.insert(k.clone(), format!("--set-file {}", f.path));
+            }
+        }
+        for (k, _) in self.set.iter().chain(extra) {
+            origins.remove(k);
+        }
         Options {
             overrides: self
                 .set_file
                 .iter()
-                .flat_map(|f| &f.0)
+                .flat_map(|f| &f.sets)
                 .chain(&self.set)
                 .chain(extra)
                 .cloned()
                 .collect(),
+            origins,
             lib: self.lib.clone(),
             absolute_includes: self.absolute_includes,
             allow: None,
@@ -68,7 +79,10 @@ pub fn registry() -> Registry {
 
 /// The overrides of a `--set-file`, in file order.
 #[derive(Clone, Debug, Default)]
-pub struct SetFile(pub Vec<(String, String)>);
+pub struct SetFile {
+    pub path: String,
+    pub sets: Vec<(String, String)>,
+}
 
 /// A YAML map `PATH: VALUE` (a number or a quantity such as `117 deg`).
 pub fn parse_set_file(path: &str) -> Result<SetFile, String> {
@@ -106,7 +120,10 @@ pub fn parse_set_file(path: &str) -> Result<SetFile, String> {
         };
         v.push((key.to_string(), value));
     }
-    Ok(SetFile(v))
+    Ok(SetFile {
+        path: path.to_string(),
+        sets: v,
+    })
 }
 
 /// `PATH=VALUE` of `--set`.

@@ -86,7 +86,7 @@ pub fn parse_at(s: &str) -> Result<(f64, Vec<(String, String)>), String> {
     let mut sets = Vec::new();
     for item in rest.split(',') {
         match item.trim().strip_prefix('@') {
-            Some(file) => sets.extend(parse_set_file(file.trim())?.0),
+            Some(file) => sets.extend(parse_set_file(file.trim())?.sets),
             None => sets.push(parse_set(item)?),
         }
     }
@@ -129,7 +129,12 @@ pub fn resolve_changes(
     let mut prev = base.clone();
     for (t, sets) in at {
         overrides.extend(sets.iter().cloned());
-        let p = compile_or_report(a_file, reg, &compile.options_with(&overrides))?;
+        let mut opts = compile.options_with(&overrides);
+        for (k, _) in &sets {
+            opts.origins
+                .insert(k.clone(), format!("--at {} s", fmt_num(t)));
+        }
+        let p = compile_or_report(a_file, reg, &opts)?;
         if p.arena.len() != prev.arena.len() || p.modules.len() != prev.modules.len() {
             eprintln!(
                 "error: --at {}: the change alters the network's structure",

@@ -374,6 +374,21 @@ fn command_line_values_are_checked() {
         assert_eq!(code, Some(2), "--at {arg}: {err}");
         assert!(err.contains(want), "--at {arg}: {err}");
     }
+    // A misspelt name in a change's set-file: the message says which change set it.
+    let (code, err, _) = run(&[
+        "run",
+        "tests/fixtures/errors/set_file_unknown.yaml",
+        "--no-plot",
+        "--duration",
+        "0.1 s",
+        "--at",
+        "0.05 s:@tests/fixtures/set_files/misspelt.yaml",
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("--at 0.05 s `gian`: no such parameter"),
+        "{err}"
+    );
     let list = "tests/fixtures/set_files/a_list.yaml";
     let (code, err, _) = run(&["check", "networks/examples/engine.yaml", "--set-file", list]);
     assert_eq!(code, Some(2), "{err}");

@@ -18,6 +18,7 @@ mod value;
 use crate::diag::{Diagnostic, FileId, Loc, Seg, Sources};
 use crate::kind::Registry;
 use crate::program::Program;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 /// Options of one compilation.
@@ -26,6 +27,9 @@ pub struct Options {
     /// `--set path=value`: a network parameter (`G_M`), a template parameter of an instance
     /// (`left_leg.theta`) or a module parameter (`left_leg.knee.gain.k`).
     pub overrides: Vec<(String, String)>,
+    /// Where an override came from when not `--set` (e.g. `--set-file best.yaml`), by path:
+    /// its error messages name that instead.
+    pub origins: HashMap<String, String>,
     /// Folders searched for an include that is not beside the including file (`--lib DIR`,
     /// `SPINET_LIB`).
     pub lib: Vec<PathBuf>,
@@ -156,6 +160,7 @@ fn compile_files(
     // depends on it (an input it connected) stays silent rather than echo the error.
     let shape_errors = !diags.is_empty();
     let mut el = elab::Elab::new(reg, files, diags, &opts.overrides);
+    el.origins = opts.origins.clone();
     el.conn_failed |= shape_errors;
     let scope = el.network_scope();
     if library {

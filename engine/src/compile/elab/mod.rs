@@ -56,6 +56,8 @@ pub struct Elab<'a, 'd> {
     pub library: bool,
     /// `--set path=value` overrides, with whether they were used.
     pub overrides: HashMap<String, (String, bool)>,
+    /// Where an override came from when not `--set` (`Options::origins`).
+    pub origins: HashMap<String, String>,
     /// Every settable path seen, for suggestions on unknown `--set` paths.
     pub known_params: Vec<String>,
     template_stack: Vec<String>,
@@ -94,6 +96,7 @@ impl<'a, 'd> Elab<'a, 'd> {
                 .iter()
                 .map(|(k, v)| (k.clone(), (v.clone(), false)))
                 .collect(),
+            origins: HashMap::new(),
             known_params: Vec::new(),
             template_stack: Vec::new(),
             counts: HashMap::new(),
@@ -141,6 +144,11 @@ impl<'a, 'd> Elab<'a, 'd> {
         })
     }
 
+    /// What set the override of `path`, for messages: `--set` or its `Options::origins`.
+    pub(super) fn override_origin(&self, path: &str) -> &str {
+        self.origins.get(path).map_or("--set", String::as_str)
+    }
+
     /// A list value with its `--set path[i]=value` element overrides applied (one element of a
     /// list parameter, e.g. a Bezier coefficient an optimiser tunes). Every element's path is
     /// known for suggestions; an index past the end stays unused and is reported as such.
@@ -169,7 +177,8 @@ impl<'a, 'd> Elab<'a, 'd> {
                 Some(other) => {
                     self.err(Diagnostic::new(
                         format!(
-                            "--set `{full}`: an element of a list is a number, not {}",
+                            "{} `{full}`: an element of a list is a number, not {}",
+                            self.override_origin(&full),
                             other.describe()
                         ),
                         None,
