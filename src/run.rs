@@ -85,6 +85,9 @@ pub fn parse_at(s: &str) -> Result<(f64, Vec<(String, String)>), String> {
     let t = parse_duration(t)?;
     let mut sets = Vec::new();
     for item in rest.split(',') {
+        if item.trim().is_empty() {
+            return Err(format!("`{s}` has an empty item: a comma too many?"));
+        }
         match item.trim().strip_prefix('@') {
             Some(file) => sets.extend(parse_set_file(file.trim())?.sets),
             None => sets.push(parse_set(item)?),

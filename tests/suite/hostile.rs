@@ -369,6 +369,10 @@ fn command_line_values_are_checked() {
             "1 s: @ tests/fixtures/set_files/empty.yaml",
             "empty.yaml is empty",
         ),
+        (
+            "1 s:@tests/fixtures/set_files/misspelt.yaml,",
+            "an empty item: a comma too many?",
+        ),
     ] {
         let (code, err, _) = run(&["run", "networks/examples/engine.yaml", "--at", arg]);
         assert_eq!(code, Some(2), "--at {arg}: {err}");
