@@ -159,8 +159,7 @@ fn compile_files(
     // A part of a file that did not have the right shape was reported and left out: what
     // depends on it (an input it connected) stays silent rather than echo the error.
     let shape_errors = !diags.is_empty();
-    let mut el = elab::Elab::new(reg, files, diags, &opts.overrides);
-    el.origins = opts.origins.clone();
+    let mut el = elab::Elab::new(reg, files, diags, opts);
     el.conn_failed |= shape_errors;
     let scope = el.network_scope();
     if library {

@@ -79,7 +79,7 @@ impl<'a, 'd> Elab<'a, 'd> {
         reg: &'a Registry,
         files: &'a Files,
         diags: &'d mut Vec<Diagnostic>,
-        overrides: &[(String, String)],
+        opts: &super::Options,
     ) -> Self {
         Elab {
             reg,
@@ -92,11 +92,12 @@ impl<'a, 'd> Elab<'a, 'd> {
             failed: Default::default(),
             conn_failed: false,
             library: false,
-            overrides: overrides
+            overrides: opts
+                .overrides
                 .iter()
                 .map(|(k, v)| (k.clone(), (v.clone(), false)))
                 .collect(),
-            origins: HashMap::new(),
+            origins: opts.origins.clone(),
             known_params: Vec::new(),
             template_stack: Vec::new(),
             counts: HashMap::new(),
