@@ -24,21 +24,11 @@ duration=${5:-${default_end}s}
 spinet=${SPINET:-target/release/spinet}
 fit=${FIT-docs/b4lc/speeds_fit.yaml}   # FIT= (empty): the hand-tuned network
 out=${OUT:-out/b4lc_ramp}
+# (set -e stops here if ABOVE is given and the ramp never exceeds SWITCH)
+items=$(awk -v v0="$v0" -v v1="$v1" -v t0="$t0" -v t1="$t1" -v dt="$step" -v hold="$hold" -v down="$down" \
+  -v above="${ABOVE:-}" -v over="${SWITCH:-1.25}" -f scripts/b4lc_ramp_items.awk)
 ats=()
-while read -r at; do ats+=(--at "$at"); done < <(
-  awk -v v0="$v0" -v v1="$v1" -v t0="$t0" -v t1="$t1" -v dt="$step" -v h="$hold" -v d="$down" 'BEGIN {
-    n = int((t1 - t0) / dt + 0.5)
-    for (i = 1; i <= n; i++) printf "%.4f s:v_cmd=%.5f\n", t0 + i * dt, v0 + (v1 - v0) * i / n
-    if (d) for (i = 1; i <= n; i++) printf "%.4f s:v_cmd=%.5f\n", t1 + h + i * dt, v1 + (v0 - v1) * i / n
-  }')
-if [ -n "${ABOVE:-}" ]; then
-  switch=${SWITCH:-1.25}
-  when=$(awk -v v0="$v0" -v v1="$v1" -v t0="$t0" -v t1="$t1" -v dt="$step" -v s="$switch" 'BEGIN {
-    n = int((t1 - t0) / dt + 0.5)
-    for (i = 1; i <= n; i++) if (v0 + (v1 - v0) * i / n > s) { printf "%.4f", t0 + i * dt; exit } }')
-  [ -n "$when" ] || { echo "ABOVE: the ramp never exceeds $switch m/s" >&2; exit 2; }
-  ats+=(--at "$when s:@$ABOVE")
-fi
+while read -r at; do ats+=(--at "$at"); done <<< "$items"
 mkdir -p "$out"
 # shellcheck disable=SC2086
 "$spinet" run networks/b4lc.yaml ${fit:+--set-file "$fit"} --set "v_cmd=$v0" \

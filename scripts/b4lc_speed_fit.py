@@ -46,7 +46,7 @@ def main(argv):
         if not m:
             sys.exit(f"{f}: no speed in the name (speeds_v<v>.yaml or v<v>.yaml)")
         runs.append((float(m.group(1)), read_set(f)))
-    runs.sort()
+    runs.sort(key=lambda run: run[0])  # by speed: two points at one speed must not compare their dicts
     xs = [v for v, _ in runs]
     # the gait's parameters; the push-recovery weights are only switched off in these files
     # (and the speed command a continuation stage, docs/b4lc/steps, carries itself)
