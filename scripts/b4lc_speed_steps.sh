@@ -15,9 +15,16 @@
 # 60 s after the same warm-up, its 5 s windows' speed and the plant's falls and gait figures).
 # A stage whose best.yaml is already there is not searched again (the chain goes on from it), so
 # a run can be continued with more speeds, or a stage redone by deleting its folder.
+# RAMP=1 starts the chain from the fit's ramp instead: v_cmd 0.625 m/s, up to 1.25 m/s over
+# 10–70 s (changes every 0.5 s, as scripts/b4lc_ramp.sh 0.625 1.25 10 70), 10 s at 1.25 m/s, the
+# first stage at 80 s; it writes out/b4lc/ramp_steps/ (committed points: docs/b4lc/ramp_steps).
+# RAMP="V0 V1 T0 T1" is another ramp, HOLD0 the time at V1 before the first stage (10 s), ABOVE
+# a set-file in force from the ramp's first step above 1.25 m/s, CENTRE="FILE V" the fit the
+# first stage is centred on and its speed (docs/b4lc/speeds_fit.yaml 1.25), ROOT the output folder.
 # BEST=docs/b4lc/steps takes every stage's point from that folder's v<V>[_n].yaml (the committed
-# ones) and only walks the chain and its 60 s checks (20–30 s per stage).
-# Measured (seed 1, 12 × 10, DURATION=60s, docs/b4lc.md "Upward by continuation"): see there.
+# ones) and only walks the chain and its 60 s checks (~45 s per stage).
+# Measured (seed 1, 12 × 10, DURATION=60s): docs/b4lc.md, "Upward by continuation" (from
+# standing) and "Upward from the ramp" (RAMP).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 particles=${1:-12}
@@ -32,19 +39,24 @@ hold=${HOLD:-15}
 width=${WIDTH:-0.15}
 objective=${OBJECTIVE:-"$(cat scripts/b4lc_objective22.txt)"}
 root=out/b4lc/speed_steps
+[ -z "${RAMP:-}" ] || root=out/b4lc/ramp_steps
+root=${ROOT:-$root}
 mkdir -p "$root"
+# The first stage's centre: the fit in FILE at V m/s.
+read -r centre_fit centre_v <<< "${CENTRE:-docs/b4lc/speeds_fit.yaml 1.25}"
 
 # NAME=LO:HI of the 18, as scripts/b4lc_speeds.sh searches them from standing.
 ranges=$(grep -v '^#' scripts/b4lc_ranges.txt)
 
-# The 18 values of the fit at 1.25 m/s, `name: value unit` lines (the first stage's centre).
-python3 - > "$root/start.yaml" <<'EOF'
-import re
-for line in open("docs/b4lc/speeds_fit.yaml"):
+# The 18 values of that fit at that speed, `name: value unit` lines.
+python3 - "$centre_fit" "$centre_v" > "$root/start.yaml" <<'EOF'
+import re, sys
+at = float(sys.argv[2])
+for line in open(sys.argv[1]):
     m = re.match(r'(\w+): "(\S+) (\S+) ([+-]) (\S+) \S+ \* \$v_cmd"', line)
     if m:
         name, a, unit, sign, b = m.groups()
-        v = float(a) + (1 if sign == "+" else -1) * float(b) * 1.25
+        v = float(a) + (1 if sign == "+" else -1) * float(b) * at
         print(f"{name}: {v!r} {unit}")
 EOF
 
@@ -79,8 +91,21 @@ EOF
 }
 
 warm=(--set v_cmd=1.25 --set-file docs/b4lc/speeds_fit.yaml)
-changes=()
 t=25
+if [ -n "${RAMP:-}" ]; then
+  # The fit's ramp instead (as scripts/b4lc_ramp.sh V0 V1 T0 T1): v_cmd V0 until T0 s, up to V1
+  # by T1 s in changes every 0.5 s, then HOLD0 s at V1 before the first stage; the changes from
+  # the first stage's start on are left out (they would be the rollouts' own). ABOVE=FILE puts
+  # that set-file in force from the first change above 1.25 m/s, as b4lc_ramp.sh does.
+  [ "$RAMP" != 1 ] || RAMP="0.625 1.25 10 70"
+  read -r v0 v1 t0 t1 <<< "$RAMP"
+  t=$(awk -v a="$t1" -v h="${HOLD0:-10}" 'BEGIN { print a + h }')
+  warm=(--set "v_cmd=$v0" --set-file docs/b4lc/speeds_fit.yaml)
+  items=$(awk -v v0="$v0" -v v1="$v1" -v t0="$t0" -v t1="$t1" -v end="$t" -v above="${ABOVE:-}" \
+    -f scripts/b4lc_ramp_items.awk)
+  while read -r at; do warm+=(--at "$at"); done <<< "$items"
+fi
+changes=()
 centre=$root/start.yaml
 seen=()
 for v in "${speeds[@]}"; do

@@ -1,0 +1,19 @@
+# least-squares fit against v_cmd over the stages from the fit's ramp, docs/b4lc/ramp_steps/v1.3, v1.375, v1.5 and v1.625.yaml (python3 scripts/b4lc_speed_fit.py --yaml docs/b4lc/ramp_steps/v1.3.yaml docs/b4lc/ramp_steps/v1.375.yaml docs/b4lc/ramp_steps/v1.5.yaml docs/b4lc/ramp_steps/v1.625.yaml); docs/b4lc.md "Upward from the ramp"
+propel_amp: "4.3973 N·m + 28.728 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.87
+propel_t1: "63.879 ms + 97.526 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.83
+propel_t2: "351.03 ms - 55.838 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.57
+propel_t3: "543.38 ms - 81.133 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.81
+lift_amp: "-161.02 N·m + 45.396 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.98
+lift_t1: "101.08 ms - 27.465 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.46
+lift_t2: "103.87 ms + 56.771 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.28
+lift_t3: "400.4 ms - 75.986 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.78
+wa_amp: "9.1661 N·m - 23.53 N·m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.86
+wa_t1: "69.264 ms - 31.499 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.66
+wa_t2: "65.258 ms + 24.443 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.93
+wa_t3: "270.14 ms - 70.291 ms * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.82
+psi0: "0.26285 rad - 0.18625 rad * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.63
+place_kv: "0.083249 rad·s/m + 0.095429 rad·s/m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.82
+place_kd: "0.64426 rad/m - 0.098361 rad/m * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.12
+fv_gain: "-281.99 N + 128.71 N * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.60
+propel_com: "4.1036 cm + 1.4483 cm * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.29
+trunk_lean: "0.075362 rad - 0.073359 rad * $v_cmd"   # least-squares fit over v_cmd 1.3, 1.375, 1.5, 1.625: R² 0.90
