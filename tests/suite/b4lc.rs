@@ -414,24 +414,86 @@ fn the_speed_fit_follows_a_speed_change_while_walking() {
     assert!(figure(&report, "steps") >= 6.0, "{out}"); // measured: 9
 }
 
-/// scripts/b4lc_speed_steps.sh's chain: the fit walks at 1.25 m/s for 25 s, then each stage's
-/// point of docs/b4lc/steps (searched from the walk that ran the stages before it) takes over
-/// in turn, every stage for 15 s and the last for `last` s. The speed of each stage, the
-/// CoM's mean forward speed over its last 10 s, and the last stage's over all of its time.
-/// From standing the fit falls within 9 s at 1.375 m/s and above (docs/b4lc.md, "Upward by
-/// continuation").
-fn walk_stages(stages: &[&str], last: usize, scratch: &str) -> (Vec<f64>, f64) {
-    let start = |k: usize| 25 + 15 * k;
-    let mut args: Vec<String> = [
-        "--set-file",
-        "docs/b4lc/speeds_fit.yaml",
-        "--set",
-        "v_cmd=1.25",
-    ]
-    .map(String::from)
-    .to_vec();
+/// The walk a chain of stage points starts from, the one its rollouts were searched from
+/// (scripts/b4lc_speed_steps.sh; the points hold only on it, docs/b4lc.md).
+#[derive(Clone, Copy)]
+enum Warm {
+    /// The fit at 1.25 m/s from standing for 25 s; the points of docs/b4lc/steps.
+    Standing,
+    /// The fit's ramp 0.625 → 1.25 m/s over 10–70 s, then 10 s at 1.25 m/s (the script's
+    /// RAMP=1); the points of docs/b4lc/ramp_steps.
+    Ramp,
+    /// The fits ramped as by scripts/b4lc_ramp.sh 0.625 1.575 10 105, its changes before
+    /// 105 s (the last 1.57 m/s at 104.5 s), docs/b4lc/ramp_steps/fit.yaml from the first
+    /// step above 1.25 m/s; the point of docs/b4lc/ramp_top at 105 s.
+    RampTop,
+}
+
+impl Warm {
+    /// The options of the warm-up, the first stage's start (s) and the stage points' folder.
+    fn setup(self) -> (Vec<String>, usize, &'static str) {
+        let mut args = ["--set-file", "docs/b4lc/speeds_fit.yaml"]
+            .map(String::from)
+            .to_vec();
+        // scripts/b4lc_ramp.sh's changes: v_cmd from v0 at t0 to v1 at t1 every 0.5 s, those
+        // before `end`, and `above` in force from the first step above 1.25 m/s.
+        let mut ramp = |v1: f64, t1: f64, end: f64, above: Option<&str>| {
+            let (v0, t0) = (0.625, 10.0);
+            args.push(format!("--set=v_cmd={v0}"));
+            let n = ((t1 - t0) / 0.5_f64).round() as usize;
+            let step = |i: usize| (t0 + i as f64 * 0.5, v0 + (v1 - v0) * i as f64 / n as f64);
+            for (t, v) in (1..=n).map(step).take_while(|&(t, _)| t < end) {
+                args.extend(["--at".into(), format!("{t:.4} s:v_cmd={v:.5}")]);
+            }
+            if let Some(file) = above {
+                let (t, _) = (1..=n).map(step).find(|&(_, v)| v > 1.25).unwrap();
+                let file = root().join(file);
+                args.extend(["--at".into(), format!("{t:.4} s:@{}", file.display())]);
+            }
+        };
+        match self {
+            Warm::Standing => {
+                args.push("--set=v_cmd=1.25".into());
+                (args, 25, "docs/b4lc/steps")
+            }
+            Warm::Ramp => {
+                ramp(1.25, 70.0, 80.0, None);
+                (args, 80, "docs/b4lc/ramp_steps")
+            }
+            Warm::RampTop => {
+                ramp(1.575, 105.0, 105.0, Some("docs/b4lc/ramp_steps/fit.yaml"));
+                (args, 105, "docs/b4lc/ramp_top")
+            }
+        }
+    }
+}
+
+/// The CoM's mean forward speed (`robot.com_vx`) over `from..to` s of a plant trace.
+fn mean_speed(trace: &str, from: usize, to: usize) -> f64 {
+    let head: Vec<&str> = trace.lines().next().unwrap().split(',').collect();
+    let vx = head.iter().position(|c| *c == "robot.com_vx").unwrap();
+    let v: Vec<f64> = trace
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let row: Vec<&str> = l.split(',').collect();
+            let t: f64 = row[0].parse().ok()?;
+            (t >= from as f64 && t < to as f64).then(|| row[vx].parse().ok())?
+        })
+        .collect();
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+/// scripts/b4lc_speed_steps.sh's chain: the warm-up, then each stage's point (searched from
+/// the walk that ran the stages before it) takes over in turn, every stage for 15 s and the
+/// last for `last` s. The speed of each stage, the CoM's mean forward speed over its last
+/// 10 s, the last stage's over all of its time, and the trace. From standing the fit falls
+/// within 9 s at 1.375 m/s and above (docs/b4lc.md, "Upward by continuation").
+fn walk_stages(warm: Warm, stages: &[&str], last: usize, scratch: &str) -> (Vec<f64>, f64, String) {
+    let (mut args, first, folder) = warm.setup();
+    let start = |k: usize| first + 15 * k;
     for (k, name) in stages.iter().enumerate() {
-        let file = root().join(format!("docs/b4lc/steps/{name}.yaml"));
+        let file = root().join(format!("{folder}/{name}.yaml"));
         args.push("--at".into());
         args.push(format!("{} s:@{}", start(k), file.display()));
     }
@@ -442,34 +504,23 @@ fn walk_stages(stages: &[&str], last: usize, scratch: &str) -> (Vec<f64>, f64) {
     let (out, report) = run_cli(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert_eq!(figure(&report, "falls"), 0.0, "{out}");
     let trace = std::fs::read_to_string(dir.join("trace.csv")).unwrap();
-    let head: Vec<&str> = trace.lines().next().unwrap().split(',').collect();
-    let vx = head.iter().position(|c| *c == "robot.com_vx").unwrap();
-    let speed = |from: usize, to: usize| {
-        let v: Vec<f64> = trace
-            .lines()
-            .skip(1)
-            .filter_map(|l| {
-                let row: Vec<&str> = l.split(',').collect();
-                let t: f64 = row[0].parse().ok()?;
-                (t >= from as f64 && t < to as f64).then(|| row[vx].parse().ok())?
-            })
-            .collect();
-        v.iter().sum::<f64>() / v.len() as f64
-    };
     let ends = (1..stages.len()).map(start).chain([end]);
-    let speeds = ends.map(|t| speed(t - 10, t)).collect();
-    (speeds, speed(start(stages.len() - 1), end))
+    let speeds = ends.map(|t| mean_speed(&trace, t - 10, t)).collect();
+    let v = mean_speed(&trace, start(stages.len() - 1), end);
+    (speeds, v, trace)
 }
+
+/// The four stages of both chains (docs/b4lc/steps, docs/b4lc/ramp_steps) and their commands.
+const STAGES: [(&str, f64); 4] = [
+    ("v1.3", 1.3),
+    ("v1.375", 1.375),
+    ("v1.5", 1.5),
+    ("v1.625", 1.625),
+];
 
 #[test]
 fn the_continuations_stage_points_walk_above_the_fits_range() {
-    const STAGES: [(&str, f64); 4] = [
-        ("v1.3", 1.3),
-        ("v1.375", 1.375),
-        ("v1.5", 1.5),
-        ("v1.625", 1.625),
-    ];
-    let (speeds, _) = walk_stages(&STAGES.map(|s| s.0), 15, "b4lc-steps");
+    let (speeds, ..) = walk_stages(Warm::Standing, &STAGES.map(|s| s.0), 15, "b4lc-steps");
     eprintln!("stage speeds {speeds:?}");
     // Measured: 1.272, 1.319, 1.352, 1.342 m/s. Every stage after the first walks faster than
     // 1.3 m/s, beyond the fit's best (1.20 m/s over 60 s at 1.25 m/s) and the first stage's;
@@ -488,9 +539,45 @@ fn a_second_stage_at_one_point_five_walks_it_within_ten_percent_for_a_minute() {
     // (−9.7 %), no fall; v1.5 alone walked 1.345 m/s (−10.3 %). The margin is 0.3 %: the runs
     // are deterministic, and a change to the network or plant that moves it means searching
     // the stage again.
-    let (_, v) = walk_stages(&["v1.3", "v1.375", "v1.5", "v1.5_2"], 60, "b4lc-v1.5_2");
+    let (_, v, _) = walk_stages(
+        Warm::Standing,
+        &["v1.3", "v1.375", "v1.5", "v1.5_2"],
+        60,
+        "b4lc-v1.5_2",
+    );
     eprintln!("v1.5_2 over 60 s: {v} m/s");
     assert!((v / 1.5 - 1.0).abs() <= 0.1, "{v} m/s");
+}
+
+#[test]
+fn from_the_fits_ramp_the_stage_points_walk_up_to_one_point_six_two_five_within_ten_percent() {
+    // The chain from the fit's ramp (RAMP=1 scripts/b4lc_speed_steps.sh): 0.625 → 1.25 m/s
+    // over 10–70 s, then docs/b4lc/ramp_steps' points at 1.3, 1.375 and 1.5 m/s for 15 s each
+    // and 1.625 m/s for 60 s, a staircase across the seed's range. Measured: 1.291, 1.354,
+    // 1.495 and 1.548 m/s over each stage's last 10 s; 1.559 m/s (−4.1 %) over the 60 s at
+    // 1.625 m/s, where the chain from standing walks 1.331 m/s (−18.1 %).
+    let (speeds, v, _) = walk_stages(Warm::Ramp, &STAGES.map(|s| s.0), 60, "b4lc-ramp-steps");
+    eprintln!("stage speeds {speeds:?}, 1.625 m/s over 60 s: {v} m/s");
+    for (speed, (name, command)) in speeds.iter().zip(STAGES) {
+        assert!((speed / command - 1.0).abs() <= 0.1, "{name}: {speeds:?}");
+    }
+    assert!((v / 1.625 - 1.0).abs() <= 0.1, "{v} m/s");
+}
+
+#[test]
+fn the_fits_follow_a_ramp_across_the_range_and_the_top_point_holds_one_point_six_two_five() {
+    // scripts/b4lc_ramp.sh 0.625 1.575 10 105 with docs/b4lc/ramp_steps/fit.yaml above
+    // 1.25 m/s, then docs/b4lc/ramp_top's point at 1.625 m/s for 60 s (searched from that
+    // walk). Measured (5 s windows): 0.65 → 1.53 m/s while the command rises 0.65 → 1.55,
+    // speed per command 0.94, correlation 0.99 over the whole run; 1.524 m/s (−6.2 %) at the top.
+    let (_, v, trace) = walk_stages(Warm::RampTop, &["v1.625"], 60, "b4lc-ramp-top");
+    // The ramp: its command averages 0.72 m/s over 15–25 s and 1.52 m/s over 95–105 s; walked
+    // (measured) 0.732 and 1.501 m/s.
+    let (low, high) = (mean_speed(&trace, 15, 25), mean_speed(&trace, 95, 105));
+    eprintln!("ramp {low} m/s (15–25 s), {high} m/s (95–105 s); 1.625 m/s over 60 s: {v} m/s");
+    assert!((low / 0.72 - 1.0).abs() <= 0.1, "{low} m/s");
+    assert!((high / 1.52 - 1.0).abs() <= 0.1, "{high} m/s");
+    assert!((v / 1.625 - 1.0).abs() <= 0.1, "{v} m/s");
 }
 
 #[test]
