@@ -1,10 +1,13 @@
 //! What every subcommand shares: the registry, exit codes, argument parsers, compiling with the
 //! diagnostics printed, and the plant modules of a program.
 
+use spinet_engine::compile::Origin;
+use spinet_engine::diag::SourceFile;
 use spinet_engine::kind::{Registry, Role};
 use spinet_engine::units::{parse_expr, Dim};
 use spinet_engine::{compile_file, Options, Program};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// How a network file is read: `--set` overrides and where its includes are found.
 #[derive(clap::Args, Clone, Default)]
@@ -34,11 +37,15 @@ pub struct Compile {
 impl Compile {
     /// The compile options with `extra` overrides after the command line's.
     pub fn options_with(&self, extra: &[(String, String)]) -> Options {
-        // A set-file's path is named in its overrides' errors unless a later one replaces it.
+        // A set-file's line is where its overrides' errors point, unless a later one replaces it.
         let mut origins = std::collections::HashMap::new();
         for f in &self.set_file {
             for (k, _) in &f.sets {
-                origins.insert(k.clone(), format!("--set-file {}", f.path));
+                let origin = Origin {
+                    arg: format!("--set-file {}", f.path),
+                    file: Some(f.source.clone()),
+                };
+                origins.insert(k.clone(), origin);
             }
         }
         for (k, _) in self.set.iter().chain(extra) {
@@ -78,10 +85,12 @@ pub fn registry() -> Registry {
 }
 
 /// The overrides of a `--set-file`, in file order.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct SetFile {
     pub path: String,
     pub sets: Vec<(String, String)>,
+    /// Its text as read, so that an override's error can point at its line.
+    pub source: Arc<SourceFile>,
 }
 
 /// A YAML map `PATH: VALUE` (a number or a quantity such as `117 deg`).
@@ -123,6 +132,10 @@ pub fn parse_set_file(path: &str) -> Result<SetFile, String> {
     Ok(SetFile {
         path: path.to_string(),
         sets: v,
+        source: Arc::new(SourceFile {
+            name: path.into(),
+            text,
+        }),
     })
 }
 

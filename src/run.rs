@@ -11,12 +11,16 @@ use crate::cli::{
 };
 use crate::figures;
 use clap::{Args, ValueEnum};
+use spinet_engine::compile::Origin;
+use spinet_engine::diag::SourceFile;
 use spinet_engine::kind::{Registry, Role, Slot};
 use spinet_engine::record::CsvTrace;
 use spinet_engine::run::{run as run_ticks, Clock};
 use spinet_engine::{Executor, Program, Recorder};
+use std::collections::HashMap;
 use std::io::IsTerminal;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -40,7 +44,7 @@ pub struct RunArgs {
     /// of a path given twice the later item wins.
     /// A network parameter can change when everything it sets is bindable.
     #[arg(long = "at", value_name = "TIME:PATH=VALUE[,...]", value_parser = parse_at)]
-    at: Vec<(f64, Vec<(String, String)>)>,
+    at: Vec<AtChange>,
     /// Write the trace (trace.csv) and figures (PNG) into this folder [default with a plant:
     /// out/<network>].
     #[arg(long, value_name = "DIR")]
@@ -78,22 +82,45 @@ enum ClockArg {
 /// `TIME:PATH=VALUE[,PATH=VALUE...]`, where an item `@FILE.yaml` stands for the `PATH: VALUE`
 /// lines of a set-file (what `--set-file` reads: a best.yaml of `spinet optimize`, a fit), so a
 /// saved point goes in force mid-run without being spelled out.
-pub fn parse_at(s: &str) -> Result<(f64, Vec<(String, String)>), String> {
+pub fn parse_at(s: &str) -> Result<AtChange, String> {
     let (t, rest) = s.split_once(':').ok_or_else(|| {
         format!("`{s}` is not TIME:PATH=VALUE (e.g. `10 s:G_M_h=3.0` or `10 s:@best.yaml`)")
     })?;
-    let t = parse_duration(t)?;
-    let mut sets = Vec::new();
+    let mut change = AtChange {
+        time: parse_duration(t)?,
+        sets: Vec::new(),
+        files: HashMap::new(),
+    };
     for item in rest.split(',') {
         if item.trim().is_empty() {
             return Err(format!("`{s}` has an empty item: a comma too many?"));
         }
-        match item.trim().strip_prefix('@') {
-            Some(file) => sets.extend(parse_set_file(file.trim())?.sets),
-            None => sets.push(parse_set(item)?),
-        }
+        let set = match item.trim().strip_prefix('@') {
+            Some(file) => {
+                let f = parse_set_file(file.trim())?;
+                for (k, _) in &f.sets {
+                    change.files.insert(k.clone(), f.source.clone());
+                }
+                f.sets
+            }
+            None => {
+                let set = parse_set(item)?;
+                change.files.remove(&set.0);
+                vec![set]
+            }
+        };
+        change.sets.extend(set);
     }
-    Ok((t, sets))
+    Ok(change)
+}
+
+/// One `--at` item: its time and its overrides in order, `PATH=VALUE`s and set-files' lines.
+#[derive(Clone, Debug)]
+pub struct AtChange {
+    pub time: f64,
+    pub sets: Vec<(String, String)>,
+    /// The set-file an override of `sets` was read from, by path (where its errors point).
+    pub files: HashMap<String, Arc<SourceFile>>,
 }
 
 /// A parameter change at a tick: the bindable slots it writes.
@@ -123,19 +150,27 @@ pub fn resolve_changes(
     reg: &Registry,
     base: &Program,
     compile: &Compile,
-    at: &[(f64, Vec<(String, String)>)],
+    at: &[AtChange],
 ) -> Result<Vec<Change>, u8> {
     let mut at: Vec<_> = at.to_vec();
-    at.sort_by(|x, y| x.0.total_cmp(&y.0));
+    at.sort_by(|x, y| x.time.total_cmp(&y.time));
     let mut overrides = Vec::new();
     let mut out = Vec::new();
     let mut prev = base.clone();
-    for (t, sets) in at {
+    for AtChange {
+        time: t,
+        sets,
+        files,
+    } in at
+    {
         overrides.extend(sets.iter().cloned());
         let mut opts = compile.options_with(&overrides);
         for (k, _) in &sets {
-            opts.origins
-                .insert(k.clone(), format!("--at {} s", fmt_num(t)));
+            let origin = Origin {
+                arg: format!("--at {} s", fmt_num(t)),
+                file: files.get(k).cloned(),
+            };
+            opts.origins.insert(k.clone(), origin);
         }
         let p = compile_or_report(a_file, reg, &opts)?;
         if p.arena.len() != prev.arena.len() || p.modules.len() != prev.modules.len() {
@@ -258,13 +293,11 @@ pub fn run(a: RunArgs, reg: &Registry) -> u8 {
         Err(code) => return code,
     };
     let duration = a.duration.or(program.duration).unwrap_or(10.0);
-    if let Some((t, _)) =
-        a.at.iter()
-            .find(|(t, _)| (t / program.dt).round() >= (duration / program.dt).round())
-    {
+    let ticks = |t: f64| (t / program.dt).round();
+    if let Some(c) = a.at.iter().find(|c| ticks(c.time) >= ticks(duration)) {
         eprintln!(
             "error: --at {} s: the run ends at {} s, so the change would never happen",
-            fmt_num(*t),
+            fmt_num(c.time),
             fmt_num(duration)
         );
         return USAGE;

@@ -51,6 +51,8 @@ pub enum Loc {
     },
     /// A whole file (it is empty, or could not be read).
     File(FileId),
+    /// A command-line item, as the user wrote its option: `--set`, `--at 0.5 s`.
+    Arg(String),
 }
 
 #[derive(Clone, Debug)]
@@ -88,6 +90,7 @@ impl Diagnostic {
     }
 }
 
+#[derive(Debug)]
 pub struct SourceFile {
     /// The path as the user named it (or as reached by an include).
     pub name: PathBuf,
@@ -143,6 +146,7 @@ impl Sources {
         match loc {
             Loc::Pos { file, line, col } => Some((*file, *line, *col, 1)),
             Loc::File(f) => Some((*f, 0, 0, 0)),
+            Loc::Arg(_) => None,
             Loc::Path {
                 file,
                 path,
@@ -184,11 +188,14 @@ impl Sources {
         locators: &mut HashMap<FileId, Locator>,
         lines: &mut HashMap<FileId, Lines>,
     ) {
+        if let Loc::Arg(arg) = loc {
+            let _ = writeln!(out, "  --> command line ({arg})");
+            return;
+        }
         let Some((file, line, col, len)) = self.resolve(loc, locators, lines) else {
             return;
         };
         let Some(f) = self.files.get(file) else {
-            let _ = writeln!(out, "  --> command line (--set)");
             return;
         };
         if line == 0 {

@@ -46,7 +46,7 @@ pub struct OptimizeArgs {
     /// switch to another and start the rollouts from there. The rollouts run with every
     /// change in force.
     #[arg(long = "at", value_name = "TIME:PATH=VALUE[,...]", value_parser = crate::run::parse_at)]
-    pub(super) at: Vec<(f64, Vec<(String, String)>)>,
+    pub(super) at: Vec<crate::run::AtChange>,
     /// Simulated time of each rollout [default: the network's `duration:`, else 10 s].
     #[arg(long, value_parser = parse_duration)]
     pub(super) duration: Option<f64>,

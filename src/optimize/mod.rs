@@ -159,10 +159,10 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
         return USAGE;
     }
     let from = a.from.unwrap_or(0.0);
-    if let Some((t, _)) = a.at.iter().find(|(t, _)| *t >= from) {
+    if let Some(c) = a.at.iter().find(|c| c.time >= from) {
         eprintln!(
             "error: --at {} s is not before --from {} s: --at changes the warm-up, which ends there",
-            fmt_num(*t),
+            fmt_num(c.time),
             fmt_num(from)
         );
         return USAGE;
@@ -185,10 +185,8 @@ pub fn optimize(a: OptimizeArgs, reg: &Registry) -> u8 {
     // applied them), then their own point's values.
     let mut compile = a.compile.clone();
     let mut at = a.at.clone();
-    at.sort_by(|x, y| x.0.total_cmp(&y.0));
-    compile
-        .set
-        .extend(at.into_iter().flat_map(|(_, sets)| sets));
+    at.sort_by(|x, y| x.time.total_cmp(&y.time));
+    compile.set.extend(at.into_iter().flat_map(|c| c.sets));
     let job = Job {
         start,
         file: a.file.clone(),
@@ -361,9 +359,9 @@ fn run(
             + &a.from.map_or(String::new(), |t| format!(" --from {t} s"))
             + &a.at
                 .iter()
-                .map(|(t, sets)| {
-                    let sets: Vec<_> = sets.iter().map(|(k, v)| format!("{k}={v}")).collect();
-                    format!(" --at '{t} s:{}'", sets.join(","))
+                .map(|c| {
+                    let sets: Vec<_> = c.sets.iter().map(|(k, v)| format!("{k}={v}")).collect();
+                    format!(" --at '{} s:{}'", c.time, sets.join(","))
                 })
                 .collect::<String>()
             + if a.score_falls { " --score-falls" } else { "" }

@@ -45,16 +45,24 @@ fn every_error_fixture_renders_as_expected() {
 }
 
 #[test]
-fn every_fixture_error_is_located_except_command_line_ones() {
+fn every_fixture_error_is_located() {
+    // Each error's next line is its place: a fixture's line, or for an override given on the
+    // command line (an `.args` fixture) its item, `command line (--set PATH)`.
     for e in std::fs::read_dir(root().join("tests/fixtures/errors")).unwrap() {
         let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "stderr") && !p.with_extension("args").exists() {
-            let text = std::fs::read_to_string(&p).unwrap();
-            assert!(
-                text.contains("  --> tests/fixtures/"),
-                "{}: no location\n{text}",
-                p.display()
-            );
+        if p.extension().is_none_or(|x| x != "stderr") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&p).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, line) in lines.iter().enumerate() {
+            if line.starts_with("error: ") {
+                let next = lines.get(i + 1).copied().unwrap_or("");
+                let located = next.starts_with("  --> tests/fixtures/")
+                    || (p.with_extension("args").exists()
+                        && next.starts_with("  --> command line (--"));
+                assert!(located, "{}: `{line}` has no location\n{text}", p.display());
+            }
         }
     }
 }

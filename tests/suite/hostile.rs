@@ -393,6 +393,11 @@ fn command_line_values_are_checked() {
         err.contains("--at 0.05 s `gian`: no such parameter"),
         "{err}"
     );
+    // …and points at its line in that set-file.
+    assert!(
+        err.contains("  --> tests/fixtures/set_files/misspelt.yaml:2:1"),
+        "{err}"
+    );
     let list = "tests/fixtures/set_files/a_list.yaml";
     let (code, err, _) = run(&["check", "networks/examples/engine.yaml", "--set-file", list]);
     assert_eq!(code, Some(2), "{err}");

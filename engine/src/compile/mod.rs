@@ -15,11 +15,12 @@ mod shape;
 mod top;
 mod value;
 
-use crate::diag::{Diagnostic, FileId, Loc, Seg, Sources};
+use crate::diag::{Diagnostic, FileId, Loc, Seg, SourceFile, Sources};
 use crate::kind::Registry;
 use crate::program::Program;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Options of one compilation.
 #[derive(Default, Clone, Debug)]
@@ -28,8 +29,8 @@ pub struct Options {
     /// (`left_leg.theta`) or a module parameter (`left_leg.knee.gain.k`).
     pub overrides: Vec<(String, String)>,
     /// Where an override came from when not `--set` (e.g. `--set-file best.yaml`), by path:
-    /// its error messages name that instead.
-    pub origins: HashMap<String, String>,
+    /// its error messages name that instead, and point into its set-file.
+    pub origins: HashMap<String, Origin>,
     /// Folders searched for an include that is not beside the including file (`--lib DIR`,
     /// `SPINET_LIB`).
     pub lib: Vec<PathBuf>,
@@ -38,6 +39,16 @@ pub struct Options {
     /// When set (the daemon's `--allow`): every file read, the network and what it includes,
     /// must lie inside one of these folders.
     pub allow: Option<Vec<PathBuf>>,
+}
+
+/// Where an override came from, when not `--set`.
+#[derive(Clone, Debug)]
+pub struct Origin {
+    /// The command-line item that set it, for messages: `--set-file best.yaml`, `--at 0.5 s`.
+    pub arg: String,
+    /// The set-file it was read from, when one: its messages point at its line there. The
+    /// text is the one parsed, so the line is the one that was read.
+    pub file: Option<Arc<SourceFile>>,
 }
 
 /// Why compilation failed.
@@ -87,8 +98,10 @@ impl Compilation {
 pub fn compile_file(path: &Path, reg: &Registry, opts: &Options) -> Compilation {
     let mut sources = Sources::default();
     let mut diags = Vec::new();
-    let result = load::load_root(path, &mut sources, &mut diags, opts)
-        .and_then(|files| compile_files(&files, reg, opts, &mut diags));
+    let result = load::load_root(path, &mut sources, &mut diags, opts).and_then(|files| {
+        let places = override_places(&mut sources, opts);
+        compile_files(&files, reg, opts, places, &mut diags)
+    });
     finish(sources, result, diags)
 }
 
@@ -103,8 +116,31 @@ pub fn compile_str(name: &str, text: &str, reg: &Registry, opts: &Options) -> Co
         &mut diags,
         opts,
     )
-    .and_then(|files| compile_files(&files, reg, opts, &mut diags));
+    .and_then(|files| {
+        let places = override_places(&mut sources, opts);
+        compile_files(&files, reg, opts, places, &mut diags)
+    });
     finish(sources, result, diags)
+}
+
+/// Where each override of `opts.origins` was written, for its messages: its line in its
+/// set-file (each file added to `sources` once), else its command-line item. An override
+/// without an origin is `--set`'s.
+fn override_places(sources: &mut Sources, opts: &Options) -> HashMap<String, At> {
+    let mut ids: HashMap<*const SourceFile, FileId> = HashMap::new();
+    let mut places = HashMap::new();
+    for (path, origin) in &opts.origins {
+        let mut at = At::arg(&origin.arg);
+        if let Some(f) = &origin.file {
+            let id = *ids
+                .entry(Arc::as_ptr(f))
+                .or_insert_with(|| sources.add(f.name.clone(), f.text.clone()));
+            at.file = Some(id);
+            at.path = vec![Seg::from(path.as_str())];
+        }
+        places.insert(path.clone(), at);
+    }
+    places
 }
 
 fn finish(
@@ -132,6 +168,7 @@ fn compile_files(
     files: &load::Files,
     reg: &Registry,
     opts: &Options,
+    places: HashMap<String, At>,
     diags: &mut Vec<Diagnostic>,
 ) -> Result<Program, Failure> {
     let root = &files.root;
@@ -159,7 +196,7 @@ fn compile_files(
     // A part of a file that did not have the right shape was reported and left out: what
     // depends on it (an input it connected) stays silent rather than echo the error.
     let shape_errors = !diags.is_empty();
-    let mut el = elab::Elab::new(reg, files, diags, opts);
+    let mut el = elab::Elab::new(reg, files, diags, opts, places);
     el.conn_failed |= shape_errors;
     let scope = el.network_scope();
     if library {
@@ -221,12 +258,13 @@ fn program(
     Ok(p)
 }
 
-/// A place in a file, as a YAML path, for diagnostics; or a command-line `--set`.
+/// A place in a file, as a YAML path, for diagnostics; or a command-line item (`--set`).
 #[derive(Clone, Debug)]
 pub struct At {
     file: Option<FileId>,
     path: Vec<Seg>,
-    cli: Option<String>,
+    /// Without a file: the command-line item, as `Loc::Arg` renders it.
+    arg: String,
 }
 
 impl At {
@@ -234,15 +272,16 @@ impl At {
         At {
             file: Some(file),
             path,
-            cli: None,
+            arg: String::new(),
         }
     }
 
-    fn cli(what: &str) -> Self {
+    /// A value given on the command line by `arg` (`--set`, `--at 0.5 s`).
+    fn arg(arg: &str) -> Self {
         At {
             file: None,
             path: Vec::new(),
-            cli: Some(what.to_string()),
+            arg: arg.to_string(),
         }
     }
 
@@ -252,30 +291,32 @@ impl At {
         At {
             file: self.file,
             path,
-            cli: self.cli.clone(),
+            arg: self.arg.clone(),
         }
     }
 
-    fn loc_opt(&self, key: bool, offset: Option<usize>) -> Option<Loc> {
-        self.file.map(|file| Loc::Path {
-            file,
-            path: self.path.clone(),
-            key,
-            offset,
-        })
+    fn loc_opt(&self, key: bool, offset: Option<usize>) -> Loc {
+        match self.file {
+            Some(file) => Loc::Path {
+                file,
+                path: self.path.clone(),
+                key,
+                offset,
+            },
+            None => Loc::Arg(self.arg.clone()),
+        }
     }
 
     fn loc(&self) -> Loc {
-        self.loc_opt(false, None).unwrap_or(Loc::File(usize::MAX))
+        self.loc_opt(false, None)
     }
 
     /// The token at byte `offset` of the value (inside an expression or a connection).
     fn loc_at(&self, offset: usize) -> Loc {
         self.loc_opt(false, Some(offset))
-            .unwrap_or(Loc::File(usize::MAX))
     }
 
     fn key_loc(&self) -> Loc {
-        self.loc_opt(true, None).unwrap_or(Loc::File(usize::MAX))
+        self.loc_opt(true, None)
     }
 }

@@ -204,8 +204,13 @@ pub fn unused_overrides(el: &mut Elab) {
         let help = elements
             .or_else(|| did_you_mean(&k, el.known_params.iter().map(String::as_str)))
             .unwrap_or_else(|| "name a network parameter, or `module.path.param`".into());
-        let origin = el.override_origin(&k).to_string();
-        el.diags
-            .push(Diagnostic::new(format!("{origin} `{k}`: no such parameter"), None).help(help));
+        let at = el.override_at(&k);
+        el.diags.push(
+            Diagnostic::new(
+                format!("{} `{k}`: no such parameter", el.override_origin(&k)),
+                Some(at.key_loc()),
+            )
+            .help(help),
+        );
     }
 }

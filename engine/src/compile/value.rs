@@ -65,8 +65,9 @@ impl Eval<'_> {
         Reported
     }
 
-    /// A `--set` value: a number, a flag, or text evaluated like a file's value.
-    pub fn eval_override(&mut self, path: &str, text: &str, scope: &Scope) -> Option<SVal> {
+    /// An override's value (`--set`, a set-file's line), written at `at`: a number, a flag, or
+    /// text evaluated like a file's value.
+    pub fn eval_override(&mut self, text: &str, scope: &Scope, at: &At) -> Option<SVal> {
         let v = match text.trim() {
             "true" => Value::Bool(true),
             "false" => Value::Bool(false),
@@ -81,8 +82,7 @@ impl Eval<'_> {
                 _ => Value::Text(t.to_string()),
             },
         };
-        let at = At::cli(path);
-        self.eval(&v, scope, &at).ok()
+        self.eval(&v, scope, at).ok()
     }
 
     /// Evaluate a written value in `scope`.

@@ -5,8 +5,8 @@ use super::value::{Eval, SVal, Scope};
 use super::At;
 use crate::diag::{did_you_mean, Diagnostic, Seg};
 use crate::kind::{KindDecl, ParamType, ParamValue, PortInst, Registry};
-use crate::spec::{Connection, Map, ModuleSpec};
-use crate::units::Quantity;
+use crate::spec::{Connection, Map, ModuleSpec, Value};
+use crate::units::{Dim, Quantity};
 use std::collections::HashMap;
 
 pub use super::value::Reported;
@@ -56,8 +56,9 @@ pub struct Elab<'a, 'd> {
     pub library: bool,
     /// `--set path=value` overrides, with whether they were used.
     pub overrides: HashMap<String, (String, bool)>,
-    /// Where an override came from when not `--set` (`Options::origins`).
-    pub origins: HashMap<String, String>,
+    /// Where an override was written when not by `--set` (`Options::origins`): its set-file
+    /// line or its command-line item.
+    pub places: HashMap<String, At>,
     /// Every settable path seen, for suggestions on unknown `--set` paths.
     pub known_params: Vec<String>,
     template_stack: Vec<String>,
@@ -80,6 +81,7 @@ impl<'a, 'd> Elab<'a, 'd> {
         files: &'a Files,
         diags: &'d mut Vec<Diagnostic>,
         opts: &super::Options,
+        places: HashMap<String, At>,
     ) -> Self {
         Elab {
             reg,
@@ -97,7 +99,7 @@ impl<'a, 'd> Elab<'a, 'd> {
                 .iter()
                 .map(|(k, v)| (k.clone(), (v.clone(), false)))
                 .collect(),
-            origins: opts.origins.clone(),
+            places,
             known_params: Vec::new(),
             template_stack: Vec::new(),
             counts: HashMap::new(),
@@ -129,7 +131,10 @@ impl<'a, 'd> Elab<'a, 'd> {
                 vec![Seg::from("params"), Seg::from(name.as_str())],
             );
             let r = match self.take_override(name) {
-                Some(text) => self.values().eval_override(name, &text, &scope),
+                Some((text, oat)) => {
+                    let r = self.values().eval_override(&text, &scope, &oat);
+                    self.same_unit(name, r, v, &scope, (&oat, &at))
+                }
                 None => self.values().eval(v, &scope, &at).ok(),
             };
             let r = self.element_overrides(name, r, &scope);
@@ -138,16 +143,66 @@ impl<'a, 'd> Elab<'a, 'd> {
         scope
     }
 
-    pub(super) fn take_override(&mut self, path: &str) -> Option<String> {
-        self.overrides.get_mut(path).map(|(v, used)| {
-            *used = true;
-            v.clone()
-        })
+    /// An override of network parameter `name` in the unit of its written value `v`: else
+    /// the mismatch is reported at the override (`over`), not where `$name` is used. A bare 0
+    /// fits every unit (as for a kind's parameter); a written value that is not a quantity is
+    /// not compared.
+    fn same_unit(
+        &mut self,
+        name: &str,
+        r: Option<SVal>,
+        v: &Value,
+        scope: &Scope,
+        (over, written): (&At, &At),
+    ) -> Option<SVal> {
+        let Some(SVal::Q(q)) = &r else {
+            return r;
+        };
+        // The written value's own errors are not this override's: they are not reported.
+        let mut quiet = Vec::new();
+        let Ok(SVal::Q(w)) = (Eval { diags: &mut quiet }).eval(v, scope, written) else {
+            return r;
+        };
+        if q.dim == w.dim || (q.dim == Dim::NONE && q.value == 0.0) {
+            return r;
+        }
+        let d = Diagnostic::new(
+            format!(
+                "unit mismatch: network parameter `{name}` must be {}, as the network writes \
+                 it, found {}",
+                w.dim.describe(),
+                q.dim.describe()
+            ),
+            Some(over.loc()),
+        )
+        .note("written here", written.loc())
+        .help(w.dim.how_to_write());
+        self.err(d);
+        None
     }
 
-    /// What set the override of `path`, for messages: `--set` or its `Options::origins`.
+    /// The override of `path`, if any, marked used, with where it was written.
+    pub(super) fn take_override(&mut self, path: &str) -> Option<(String, At)> {
+        let text = self.overrides.get_mut(path).map(|(v, used)| {
+            *used = true;
+            v.clone()
+        })?;
+        Some((text, self.override_at(path)))
+    }
+
+    /// Where the override of `path` was written, for its messages: its set-file line, or its
+    /// command-line item (`--set PATH` unless `Options::origins` names another).
+    pub(super) fn override_at(&self, path: &str) -> At {
+        self.places
+            .get(path)
+            .cloned()
+            .unwrap_or_else(|| At::arg(&format!("--set {path}")))
+    }
+
+    /// What set the override of `path`, to begin its messages: `--set` or its origin's item
+    /// (`--set-file best.yaml`, `--at 0.5 s`).
     pub(super) fn override_origin(&self, path: &str) -> &str {
-        self.origins.get(path).map_or("--set", String::as_str)
+        self.places.get(path).map_or("--set", |at| at.arg.as_str())
     }
 
     /// A list value with its `--set path[i]=value` element overrides applied (one element of a
@@ -170,10 +225,10 @@ impl<'a, 'd> Elab<'a, 'd> {
         for (i, item) in items.iter_mut().enumerate() {
             let full = format!("{path}[{i}]");
             self.known_params.push(full.clone());
-            let Some(text) = self.take_override(&full) else {
+            let Some((text, oat)) = self.take_override(&full) else {
                 continue;
             };
-            match self.values().eval_override(&full, &text, scope) {
+            match self.values().eval_override(&text, scope, &oat) {
                 Some(SVal::Q(q)) => *item = q,
                 Some(other) => {
                     self.err(Diagnostic::new(
@@ -182,7 +237,7 @@ impl<'a, 'd> Elab<'a, 'd> {
                             self.override_origin(&full),
                             other.describe()
                         ),
-                        None,
+                        Some(oat.loc()),
                     ));
                     ok = false;
                 }
@@ -403,16 +458,15 @@ impl<'a, 'd> Elab<'a, 'd> {
             self.known_params.push(full.clone());
             let pat = at.child(Seg::from("params")).child(Seg::from(p.name));
             let what = format!("parameter `{}`", p.name);
-            let value = if let Some(text) = self.take_override(&full) {
-                let Some(sv) = self.values().eval_override(&full, &text, scope) else {
+            let value = if let Some((text, oat)) = self.take_override(&full) {
+                let Some(sv) = self.values().eval_override(&text, scope, &oat) else {
                     ok = false;
                     continue;
                 };
-                let cli = At::cli(&full);
-                param_at.push((p.name, cli.clone()));
+                param_at.push((p.name, oat.clone()));
                 self.values()
-                    .coerce(sv, &p.ty, &what, &cli)
-                    .and_then(|v| self.values().check_limits(v, p, &cli))
+                    .coerce(sv, &p.ty, &what, &oat)
+                    .and_then(|v| self.values().check_limits(v, p, &oat))
             } else if let Some(v) = m.params.get(p.name) {
                 param_at.push((p.name, pat.clone()));
                 match self.values().eval(v, scope, &pat) {
@@ -434,12 +488,14 @@ impl<'a, 'd> Elab<'a, 'd> {
                         .map(|&value| Quantity { value, dim: *dim })
                         .collect(),
                 );
-                let cli = At::cli(&full);
+                // Each element's override was checked as it was applied; the list as a whole
+                // was not written anywhere, so it is `--set`'s.
+                let whole = self.override_at(&full);
                 match self.element_overrides(&full, Some(sv), scope) {
                     Some(sv) => self
                         .values()
-                        .coerce(sv, &p.ty, &what, &cli)
-                        .and_then(|v| self.values().check_limits(v, p, &cli)),
+                        .coerce(sv, &p.ty, &what, &whole)
+                        .and_then(|v| self.values().check_limits(v, p, &whole)),
                     None => Err(Reported),
                 }
             } else if let Some(d) = &p.default {

@@ -135,8 +135,8 @@ impl<'a> Elab<'a, '_> {
         for (pname, default) in t.params.iter() {
             let full = format!("{path}.{pname}");
             self.known_params.push(full.clone());
-            let v = if let Some(text) = self.take_override(&full) {
-                self.values().eval_override(&full, &text, scope)
+            let v = if let Some((text, oat)) = self.take_override(&full) {
+                self.values().eval_override(&text, scope, &oat)
             } else if let Some(v) = m.params.get(pname) {
                 let pat = at
                     .child(Seg::from("params"))
