@@ -135,7 +135,7 @@ for v in "${speeds[@]}"; do
     $ct >= from { w = int(($ct - from) / 5); n[w]++; v[w] += $cv; if (w > last) last = w }
     END { for (w = 0; w <= last; w++) if (n[w] > 0) { printf "%3d-%3d s after the change  speed %.3f\n", 5 * w, 5 * w + 5, v[w] / n[w]; s += v[w] / n[w]; k++ }
           if (k) printf "mean of the %d windows %.3f\n", k, s / k }' "$out/walk/trace.csv" | tee -a "$out/walk.txt"
-  grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_time_mean) ' "$out/walk.txt" || true
+  grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_length_left|step_length_right|step_time_mean) ' "$out/walk.txt" || true
   changes+=(--at "$t s:@$out/best.yaml")
   t=$(( t + hold ))
   centre=$out/best.yaml

@@ -69,7 +69,7 @@ for v in "${speeds[@]}"; do
       { w = int($ct / 5); n[w]++; v[w] += $cv; c[w] += $cc; if (w > last) last = w }
       END { for (w = 0; w <= last; w++) if (n[w] > 0) printf "%3d-%3d s  v_cmd %.3f  speed %.3f\n", 5 * w, 5 * w + 5, c[w] / n[w], v[w] / n[w] }' \
       "$out/walk/trace.csv"
-    grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_time_mean) ' "$out/walk.txt" || true
+    grep -E '^robot: (falls|fall_time|steps|step_length_mean|step_length_left|step_length_right|step_time_mean) ' "$out/walk.txt" || true
     continue
   fi
   { cat "$out/best.yaml"; echo "# searched with the push-recovery reflexes off (scripts pass docs/b4lc/push_untrained.yaml), so they stay off:"

@@ -412,6 +412,16 @@ fn the_speed_fit_follows_a_speed_change_while_walking() {
     assert!(out.contains("at 2 s: v_cmd=1.25"), "{out}");
     assert_eq!(figure(&report, "falls"), 0.0, "{out}");
     assert!(figure(&report, "steps") >= 6.0, "{out}"); // measured: 9
+                                                       // Each foot's steps: the mean over both lies between them.
+    let (l, r) = (
+        figure(&report, "step_length_left"),
+        figure(&report, "step_length_right"),
+    );
+    let m = figure(&report, "step_length_mean");
+    assert!(
+        l > 0.05 && r > 0.05 && l.min(r) <= m && m <= l.max(r),
+        "{out}"
+    );
 }
 
 /// The walk a chain of stage points starts from, the one its rollouts were searched from

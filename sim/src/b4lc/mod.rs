@@ -310,6 +310,17 @@ impl Module for B4lc {
         let (m, sd) = sense::mean_sd(t.step_n, t.step_len);
         out("step_length_mean", m);
         out("step_length_sd", sd);
+        for (side, name) in ["step_length_left", "step_length_right"].iter().enumerate() {
+            let n = t.side_n[side];
+            out(
+                name,
+                if n == 0 {
+                    f64::NAN
+                } else {
+                    t.side_len[side] / n as f64
+                },
+            );
+        }
         let (m, sd) = sense::mean_sd(t.step_n, t.step_time);
         out("step_time_mean", m);
         out("step_time_sd", sd);

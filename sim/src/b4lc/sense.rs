@@ -102,6 +102,12 @@ pub(super) struct Track {
     pub(super) step_len: [f64; 2],
     #[state]
     pub(super) step_time: [f64; 2],
+    /// The same steps by the foot that struck (0 left, 1 right): n and Σ length, so that a
+    /// limp (one foot's steps shorter) shows where the mean over both hides it.
+    #[state]
+    pub(super) side_n: [u64; 2],
+    #[state]
+    pub(super) side_len: [f64; 2],
 }
 
 /// Shortest time off the ground before a touch-down counts as a step: a swing lasts
@@ -241,6 +247,8 @@ impl B4lc {
                     t.step_len[1] += d[0] * d[0];
                     t.step_time[0] += dt_step;
                     t.step_time[1] += dt_step * dt_step;
+                    t.side_n[side] += 1;
+                    t.side_len[side] += d[0];
                 }
                 t.steps += 1;
                 self.gait.strike(self.time, self.s.com[0], xcom);
