@@ -435,7 +435,7 @@ enum Warm {
     Ramp,
     /// The fits ramped as by scripts/b4lc_ramp.sh 0.625 1.575 10 105, its changes before
     /// 105 s (the last 1.57 m/s at 104.5 s), docs/b4lc/ramp_steps/fit.yaml from the first
-    /// step above 1.25 m/s; the point of docs/b4lc/ramp_top at 105 s.
+    /// step above 1.25 m/s; a point of docs/b4lc/ramp_top at 105 s.
     RampTop,
 }
 
@@ -575,19 +575,24 @@ fn from_the_fits_ramp_the_stage_points_walk_up_to_one_point_six_two_five_within_
 }
 
 #[test]
-fn the_fits_follow_a_ramp_across_the_range_and_the_top_point_holds_one_point_six_two_five() {
+fn the_fits_follow_a_ramp_across_the_range_and_the_top_points_hold_one_point_six_and_six_two_five()
+{
     // scripts/b4lc_ramp.sh 0.625 1.575 10 105 with docs/b4lc/ramp_steps/fit.yaml above
-    // 1.25 m/s, then docs/b4lc/ramp_top's point at 1.625 m/s for 60 s (searched from that
+    // 1.25 m/s, then one of docs/b4lc/ramp_top's points for 60 s (each searched from that
     // walk). Measured (5 s windows): 0.65 → 1.53 m/s while the command rises 0.65 → 1.55,
-    // speed per command 0.94, correlation 0.99 over the whole run; 1.524 m/s (−6.2 %) at the top.
-    let (_, v, trace) = walk_stages(Warm::RampTop, &["v1.625"], 60, "b4lc-ramp-top");
-    // The ramp: its command averages 0.72 m/s over 15–25 s and 1.52 m/s over 95–105 s; walked
-    // (measured) 0.732 and 1.501 m/s.
-    let (low, high) = (mean_speed(&trace, 15, 25), mean_speed(&trace, 95, 105));
-    eprintln!("ramp {low} m/s (15–25 s), {high} m/s (95–105 s); 1.625 m/s over 60 s: {v} m/s");
-    assert!((low / 0.72 - 1.0).abs() <= 0.1, "{low} m/s");
-    assert!((high / 1.52 - 1.0).abs() <= 0.1, "{high} m/s");
-    assert!((v / 1.625 - 1.0).abs() <= 0.1, "{v} m/s");
+    // speed per command 0.94, correlation 0.99 over the whole run with the 1.625 m/s point;
+    // 1.531 m/s (−4.3 %) at 1.6 m/s, 1.524 m/s (−6.2 %) at 1.625 m/s.
+    for (name, command) in [("v1.6", 1.6), ("v1.625", 1.625)] {
+        let scratch = format!("b4lc-ramp-top-{name}");
+        let (_, v, trace) = walk_stages(Warm::RampTop, &[name], 60, &scratch);
+        // The ramp: its command averages 0.72 m/s over 15–25 s and 1.52 m/s over 95–105 s;
+        // walked (measured) 0.732 and 1.501 m/s.
+        let (low, high) = (mean_speed(&trace, 15, 25), mean_speed(&trace, 95, 105));
+        eprintln!("ramp {low} m/s (15–25 s), {high} m/s (95–105 s); {name} over 60 s: {v} m/s");
+        assert!((low / 0.72 - 1.0).abs() <= 0.1, "{low} m/s");
+        assert!((high / 1.52 - 1.0).abs() <= 0.1, "{high} m/s");
+        assert!((v / command - 1.0).abs() <= 0.1, "{name}: {v} m/s");
+    }
 }
 
 #[test]
