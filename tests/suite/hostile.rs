@@ -393,9 +393,23 @@ fn command_line_values_are_checked() {
         err.contains("--at 0.05 s `gian`: no such parameter"),
         "{err}"
     );
-    // …and points at its line in that set-file.
+    // …and points at its line in that set-file; an item of the change itself is named.
     assert!(
         err.contains("  --> tests/fixtures/set_files/misspelt.yaml:2:1"),
+        "{err}"
+    );
+    let (code, err, _) = run(&[
+        "run",
+        "tests/fixtures/errors/set_file_unknown.yaml",
+        "--no-plot",
+        "--duration",
+        "0.1 s",
+        "--at",
+        "0.05 s:c.value=3 kg",
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("  --> command line (--at 0.05 s c.value)"),
         "{err}"
     );
     let list = "tests/fixtures/set_files/a_list.yaml";

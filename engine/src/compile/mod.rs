@@ -123,22 +123,24 @@ pub fn compile_str(name: &str, text: &str, reg: &Registry, opts: &Options) -> Co
     finish(sources, result, diags)
 }
 
-/// Where each override of `opts.origins` was written, for its messages: its line in its
-/// set-file (each file added to `sources` once), else its command-line item. An override
-/// without an origin is `--set`'s.
-fn override_places(sources: &mut Sources, opts: &Options) -> HashMap<String, At> {
+/// Where each override of `opts.origins` was written, for its messages: its origin's item
+/// (`--set-file best.yaml`, `--at 0.5 s`), and its line in its set-file (each file added to
+/// `sources` once), else that item and its path (`--at 0.5 s d.at`). An override without an
+/// origin is `--set`'s.
+fn override_places(sources: &mut Sources, opts: &Options) -> HashMap<String, (String, At)> {
     let mut ids: HashMap<*const SourceFile, FileId> = HashMap::new();
     let mut places = HashMap::new();
     for (path, origin) in &opts.origins {
-        let mut at = At::arg(&origin.arg);
-        if let Some(f) = &origin.file {
-            let id = *ids
-                .entry(Arc::as_ptr(f))
-                .or_insert_with(|| sources.add(f.name.clone(), f.text.clone()));
-            at.file = Some(id);
-            at.path = vec![Seg::from(path.as_str())];
-        }
-        places.insert(path.clone(), at);
+        let at = match &origin.file {
+            Some(f) => {
+                let id = *ids
+                    .entry(Arc::as_ptr(f))
+                    .or_insert_with(|| sources.add(f.name.clone(), f.text.clone()));
+                At::new(id, vec![Seg::from(path.as_str())])
+            }
+            None => At::arg(&format!("{} {path}", origin.arg)),
+        };
+        places.insert(path.clone(), (origin.arg.clone(), at));
     }
     places
 }
@@ -168,7 +170,7 @@ fn compile_files(
     files: &load::Files,
     reg: &Registry,
     opts: &Options,
-    places: HashMap<String, At>,
+    places: HashMap<String, (String, At)>,
     diags: &mut Vec<Diagnostic>,
 ) -> Result<Program, Failure> {
     let root = &files.root;

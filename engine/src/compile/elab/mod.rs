@@ -56,9 +56,9 @@ pub struct Elab<'a, 'd> {
     pub library: bool,
     /// `--set path=value` overrides, with whether they were used.
     pub overrides: HashMap<String, (String, bool)>,
-    /// Where an override was written when not by `--set` (`Options::origins`): its set-file
-    /// line or its command-line item.
-    pub places: HashMap<String, At>,
+    /// Where an override was written when not by `--set` (`Options::origins`): the item that
+    /// set it, and its set-file line or that item with its path.
+    pub places: HashMap<String, (String, At)>,
     /// Every settable path seen, for suggestions on unknown `--set` paths.
     pub known_params: Vec<String>,
     template_stack: Vec<String>,
@@ -81,7 +81,7 @@ impl<'a, 'd> Elab<'a, 'd> {
         files: &'a Files,
         diags: &'d mut Vec<Diagnostic>,
         opts: &super::Options,
-        places: HashMap<String, At>,
+        places: HashMap<String, (String, At)>,
     ) -> Self {
         Elab {
             reg,
@@ -133,7 +133,8 @@ impl<'a, 'd> Elab<'a, 'd> {
             let r = match self.take_override(name) {
                 Some((text, oat)) => {
                     let r = self.values().eval_override(&text, &scope, &oat);
-                    self.same_unit(name, r, v, &scope, (&oat, &at))
+                    let what = format!("network parameter `{name}`");
+                    self.same_kind(&what, r, (v, &scope, &at), &oat)
                 }
                 None => self.values().eval(v, &scope, &at).ok(),
             };
@@ -143,40 +144,46 @@ impl<'a, 'd> Elab<'a, 'd> {
         scope
     }
 
-    /// An override of network parameter `name` in the unit of its written value `v`: else
-    /// the mismatch is reported at the override (`over`), not where `$name` is used. A bare 0
-    /// fits every unit (as for a kind's parameter); a written value that is not a quantity is
-    /// not compared.
-    fn same_unit(
+    /// An override of a network or template parameter (`what`, e.g. "network parameter
+    /// `delay`") of the kind and unit of the value the file writes, `v` in `scope` at
+    /// `written`: else the mismatch is reported at the override (`over`), not where `$name`
+    /// is used. A bare 0 fits every unit (as for a kind's parameter), written or given; a
+    /// written list is not compared (the command line sets its elements, each checked where
+    /// it is used).
+    pub(super) fn same_kind(
         &mut self,
-        name: &str,
+        what: &str,
         r: Option<SVal>,
-        v: &Value,
-        scope: &Scope,
-        (over, written): (&At, &At),
+        (v, scope, written): (&Value, &Scope, &At),
+        over: &At,
     ) -> Option<SVal> {
-        let Some(SVal::Q(q)) = &r else {
-            return r;
-        };
+        let o = r.as_ref()?;
         // The written value's own errors are not this override's: they are not reported.
         let mut quiet = Vec::new();
-        let Ok(SVal::Q(w)) = (Eval { diags: &mut quiet }).eval(v, scope, written) else {
+        let Ok(w) = (Eval { diags: &mut quiet }).eval(v, scope, written) else {
             return r;
         };
-        if q.dim == w.dim || (q.dim == Dim::NONE && q.value == 0.0) {
-            return r;
-        }
-        let d = Diagnostic::new(
-            format!(
-                "unit mismatch: network parameter `{name}` must be {}, as the network writes \
-                 it, found {}",
+        let message = match (&w, o) {
+            // A bare 0 on either side: a written `0` stands for zero in whatever unit.
+            (SVal::Q(w), SVal::Q(q)) if q.dim == w.dim || bare_zero(q) || bare_zero(w) => return r,
+            (SVal::Bool(_), SVal::Bool(_))
+            | (SVal::Word(_), SVal::Word(_))
+            | (SVal::List(_), _) => return r,
+            (SVal::Q(w), SVal::Q(q)) => format!(
+                "unit mismatch: {what} must be {}, as the file writes it, found {}",
                 w.dim.describe(),
                 q.dim.describe()
             ),
-            Some(over.loc()),
-        )
-        .note("written here", written.loc())
-        .help(w.dim.how_to_write());
+            (w, o) => format!(
+                "{what} must be {}, as the file writes it, found {}",
+                w.describe(),
+                o.describe()
+            ),
+        };
+        let mut d = Diagnostic::new(message, Some(over.loc())).note("written here", written.loc());
+        if let SVal::Q(w) = w {
+            d = d.help(w.dim.how_to_write());
+        }
         self.err(d);
         None
     }
@@ -195,14 +202,16 @@ impl<'a, 'd> Elab<'a, 'd> {
     pub(super) fn override_at(&self, path: &str) -> At {
         self.places
             .get(path)
-            .cloned()
+            .map(|(_, at)| at.clone())
             .unwrap_or_else(|| At::arg(&format!("--set {path}")))
     }
 
     /// What set the override of `path`, to begin its messages: `--set` or its origin's item
     /// (`--set-file best.yaml`, `--at 0.5 s`).
     pub(super) fn override_origin(&self, path: &str) -> &str {
-        self.places.get(path).map_or("--set", |at| at.arg.as_str())
+        self.places
+            .get(path)
+            .map_or("--set", |(arg, _)| arg.as_str())
     }
 
     /// A list value with its `--set path[i]=value` element overrides applied (one element of a
@@ -582,4 +591,9 @@ fn bad_name(name: &str) -> Option<String> {
         ));
     }
     None
+}
+
+/// A plain 0, which is zero in every unit (all of spinet's units are scale factors).
+fn bare_zero(q: &Quantity) -> bool {
+    q.dim == Dim::NONE && q.value == 0.0
 }

@@ -135,18 +135,29 @@ impl<'a> Elab<'a, '_> {
         for (pname, default) in t.params.iter() {
             let full = format!("{path}.{pname}");
             self.known_params.push(full.clone());
+            let pat = at
+                .child(Seg::from("params"))
+                .child(Seg::from(pname.as_str()));
+            let dat = tat
+                .child(Seg::from("params"))
+                .child(Seg::from(pname.as_str()));
+            // The value the files write: the instance's, else the template's default.
+            let written = match (m.params.get(pname), default) {
+                (Some(v), _) => Some((v, scope, &pat)),
+                (None, Some(d)) => Some((d, &inner, &dat)),
+                (None, None) => None,
+            };
             let v = if let Some((text, oat)) = self.take_override(&full) {
-                self.values().eval_override(&text, scope, &oat)
-            } else if let Some(v) = m.params.get(pname) {
-                let pat = at
-                    .child(Seg::from("params"))
-                    .child(Seg::from(pname.as_str()));
-                self.values().eval(v, scope, &pat).ok()
-            } else if let Some(d) = default {
-                let dat = tat
-                    .child(Seg::from("params"))
-                    .child(Seg::from(pname.as_str()));
-                self.values().eval(d, &inner, &dat).ok()
+                let r = self.values().eval_override(&text, scope, &oat);
+                match written {
+                    Some(w) => {
+                        let what = format!("template parameter `{full}`");
+                        self.same_kind(&what, r, w, &oat)
+                    }
+                    None => r,
+                }
+            } else if let Some((v, vscope, vat)) = written {
+                self.values().eval(v, vscope, vat).ok()
             } else {
                 self.err(
                     Diagnostic::new(
