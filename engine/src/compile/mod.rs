@@ -265,7 +265,7 @@ fn program(
 pub struct At {
     file: Option<FileId>,
     path: Vec<Seg>,
-    /// Without a file: the command-line item, as `Loc::Arg` renders it.
+    /// Without a file: the command-line item, as `Loc::Arg` renders it (empty with one).
     arg: String,
 }
 
@@ -297,7 +297,8 @@ impl At {
         }
     }
 
-    fn loc_opt(&self, key: bool, offset: Option<usize>) -> Loc {
+    /// The value (or its key), or the token at byte `offset` of it; or the command-line item.
+    fn place(&self, key: bool, offset: Option<usize>) -> Loc {
         match self.file {
             Some(file) => Loc::Path {
                 file,
@@ -310,15 +311,15 @@ impl At {
     }
 
     fn loc(&self) -> Loc {
-        self.loc_opt(false, None)
+        self.place(false, None)
     }
 
     /// The token at byte `offset` of the value (inside an expression or a connection).
     fn loc_at(&self, offset: usize) -> Loc {
-        self.loc_opt(false, Some(offset))
+        self.place(false, Some(offset))
     }
 
     fn key_loc(&self) -> Loc {
-        self.loc_opt(true, None)
+        self.place(true, None)
     }
 }
