@@ -378,16 +378,20 @@ fn command_line_values_are_checked() {
         assert_eq!(code, Some(2), "--at {arg}: {err}");
         assert!(err.contains(want), "--at {arg}: {err}");
     }
+    // A change's mistakes, in a run of the network set_file_unknown.yaml.
+    let change = |at: &str| {
+        run(&[
+            "run",
+            "tests/fixtures/errors/set_file_unknown.yaml",
+            "--no-plot",
+            "--duration",
+            "0.1 s",
+            "--at",
+            at,
+        ])
+    };
     // A misspelt name in a change's set-file: the message says which change set it.
-    let (code, err, _) = run(&[
-        "run",
-        "tests/fixtures/errors/set_file_unknown.yaml",
-        "--no-plot",
-        "--duration",
-        "0.1 s",
-        "--at",
-        "0.05 s:@tests/fixtures/set_files/misspelt.yaml",
-    ]);
+    let (code, err, _) = change("0.05 s:@tests/fixtures/set_files/misspelt.yaml");
     assert_eq!(code, Some(1), "{err}");
     assert!(
         err.contains("--at 0.05 s `gian`: no such parameter"),
@@ -398,15 +402,7 @@ fn command_line_values_are_checked() {
         err.contains("  --> tests/fixtures/set_files/misspelt.yaml:2:1"),
         "{err}"
     );
-    let (code, err, _) = run(&[
-        "run",
-        "tests/fixtures/errors/set_file_unknown.yaml",
-        "--no-plot",
-        "--duration",
-        "0.1 s",
-        "--at",
-        "0.05 s:c.value=3 kg",
-    ]);
+    let (code, err, _) = change("0.05 s:c.value=3 kg");
     assert_eq!(code, Some(1), "{err}");
     assert!(
         err.contains("  --> command line (--at 0.05 s c.value)"),
